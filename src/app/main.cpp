@@ -1,0 +1,59 @@
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+#include "app/drivers.hpp"
+#include "core/error.hpp"
+#include "scene/common.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"quicksand: DEM-LBM prediction of the quick condition (boiling onset) in sands"};
+  app.set_version_flag("--version", std::string("quicksand ") + QS_VERSION);
+  app.require_subcommand(1);
+
+  std::string scene_path, out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a scene (kind = flow | packing | quick_condition)");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
+  run->add_option("--set", sets, "override a scene value, key=value (repeatable), e.g. lattice.tau=0.8");
+  run->add_flag("--quiet", quiet, "no progress lines (warnings and errors still print)");
+  auto* schemes = app.add_subcommand("schemes", "list the registered collision operators and boundary schemes");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (schemes->parsed()) {
+      qs::app::print_schemes();
+      return 0;
+    }
+    auto reader = qs::scene::Reader::from_file(scene_path);
+    for (const auto& s : sets) reader.apply_override(s);
+    const std::string kind = qs::scene::read_kind(reader);
+    qs::app::RunOptions opt;
+    opt.scene_name = qs::scene::read_name(reader, "unnamed");
+    opt.out_dir = out_dir.empty() ? std::filesystem::path("out") / opt.scene_name : std::filesystem::path(out_dir);
+    opt.quiet = quiet;
+    if (kind == "flow") qs::app::run_flow(reader, opt);
+    else if (kind == "packing") qs::app::run_packing(reader, opt);
+    else qs::app::run_quick(reader, opt);
+    return 0;
+  } catch (const qs::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const qs::DivergenceError& e) {
+    std::fprintf(stderr, "diverged: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

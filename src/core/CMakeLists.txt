@@ -1,0 +1,3 @@
+add_library(qs_core units.cpp progress.cpp)
+target_include_directories(qs_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(qs_core PUBLIC Eigen3::Eigen fmt::fmt PRIVATE qs_warnings qs_opt)

@@ -1,0 +1,56 @@
+#pragma once
+// Progress lines on stderr for long stages; silenced by --quiet. Rate-limited so that a tight
+// loop can call it every iteration.
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <string>
+
+namespace qs {
+
+class Progress {
+ public:
+  explicit Progress(bool quiet, double min_interval_s = 1.0) : quiet_(quiet), min_interval_(min_interval_s) {}
+  bool quiet() const { return quiet_; }
+  // Always printed (unless quiet).
+  template <class... A>
+  void line(fmt::format_string<A...> f, A&&... a) const {
+    if (quiet_) return;
+    std::fputs((fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
+  }
+  // Printed at most once per min_interval seconds.
+  template <class... A>
+  void tick(fmt::format_string<A...> f, A&&... a) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < min_interval_) return;
+    last_ = now;
+    std::fputs((fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
+  }
+  // A warning is printed even when quiet: it changes what the user should trust.
+  template <class... A>
+  static void warn(fmt::format_string<A...> f, A&&... a) {
+    std::fputs(("warning: " + fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
+  }
+
+ private:
+  bool quiet_;
+  double min_interval_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+class Stopwatch {
+ public:
+  Stopwatch() : t0_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// Peak resident memory of this process, MiB (from /proc/self/status VmHWM).
+double peak_memory_mib();
+
+}  // namespace qs

@@ -1,0 +1,36 @@
+#pragma once
+// Scene sections shared by several kinds.
+#include <string>
+
+#include "scene/reader.hpp"
+
+namespace qs::scene {
+
+struct FluidSpec {
+  double density = 1000.0;              // kg/m^3
+  double kinematic_viscosity = 1.0e-6;  // m^2/s
+};
+FluidSpec read_fluid(const Reader& r);
+
+struct RunSpec {
+  long long max_steps = 200000;
+  double tolerance = 1.0e-8;   // relative change of mean velocity and total force per check window
+  long long check_every = 0;   // steps between convergence checks; 0 = automatic
+};
+RunSpec read_run(const Reader& r);
+
+struct GravitySpec {
+  double g = 9.81;  // m/s^2, along -z
+};
+GravitySpec read_gravity(const Reader& r);
+
+struct SlicesSpec {
+  int count = 5;
+};
+SlicesSpec read_slices(const Reader& r);
+
+// The scene's kind and name (top-level keys).
+std::string read_kind(const Reader& r);
+std::string read_name(const Reader& r, const std::string& fallback);
+
+}  // namespace qs::scene
