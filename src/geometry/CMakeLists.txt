@@ -1,0 +1,2 @@
+add_library(qs_geometry INTERFACE)
+target_link_libraries(qs_geometry INTERFACE qs_core)

@@ -1,0 +1,2 @@
+add_library(qs_lbm INTERFACE)
+target_link_libraries(qs_lbm INTERFACE qs_core)
