@@ -1,0 +1,1 @@
+qs_add_test(test_lbm SOURCES test_poiseuille.cpp test_conservation.cpp LIBS qs_lbm)

@@ -1,0 +1,65 @@
+#pragma once
+// The flow solver behind a small virtual interface: one virtual call per sweep (or per query),
+// never per cell. The concrete solver is a template over precision, collision, solid and pressure
+// scheme (solver.cpp), chosen once by make_solver from the registry names.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lbm/scheme_info.hpp"
+#include "lbm/topology.hpp"
+
+namespace qs::lbm {
+
+struct SchemeChoice {
+  std::string collision = "trt";
+  std::string solid = "halfway_bounce_back";
+  std::string pressure = "zou_he";
+  std::string precision = "double";  // double | float
+};
+
+struct ObjectForce {
+  std::array<double, 3> force{};   // lattice units, on the object, from the fluid
+  std::array<double, 3> torque{};  // about the object's centre (when given)
+};
+
+struct Health {
+  bool ok = true;
+  std::size_t bad_node = 0;  // first node with a non-finite or out-of-range density
+  double rho_min = 1, rho_max = 1, u_max = 0;
+};
+
+struct Moments {
+  double mass = 0;                   // sum of rho over fluid nodes
+  std::array<double, 3> momentum{};  // sum of rho u over fluid nodes (force-corrected)
+  std::array<double, 3> velocity_sum{};  // sum of u over fluid nodes
+};
+
+class FlowSolver {
+ public:
+  virtual ~FlowSolver() = default;
+  virtual void step(long n) = 0;
+  virtual long steps_done() const = 0;
+  virtual void set_body_force(const std::array<double, 3>& f) = 0;  // force density, lattice units
+  virtual void set_pressure_densities(double rho_zmin, double rho_zmax) = 0;
+  // Equilibrium at velocity u; density linear in z between the two values (a pressure-driven
+  // start close to the steady state).
+  virtual void initialize(double rho_zmin, double rho_zmax, const std::array<double, 3>& u) = 0;
+  virtual Moments moments() const = 0;
+  // Per fluid node: rho and u (3 per node), force-corrected.
+  virtual void fields(std::vector<double>& rho, std::vector<double>& u) const = 0;
+  // Momentum-exchange force on every object and wall (n_objects + 6 entries). Torques about
+  // centres[id] (lattice coordinates, node (i,j,k) at (i+1/2, j+1/2, k+1/2)) when given.
+  virtual std::vector<ObjectForce> object_forces(const std::vector<std::array<double, 3>>& centres) const = 0;
+  virtual Health health() const = 0;
+  virtual const Topology& topology() const = 0;
+  virtual std::size_t memory_bytes() const = 0;
+  virtual const SchemeChoice& schemes() const = 0;
+};
+
+// Throws std::invalid_argument naming the unknown scheme.
+std::unique_ptr<FlowSolver> make_solver(const Topology& topo, const SchemeChoice& s, const CollisionParams& p);
+
+}  // namespace qs::lbm

@@ -1,0 +1,87 @@
+#include "lbm/topology.hpp"
+
+#include <stdexcept>
+
+#include "lbm/d3q19.hpp"
+
+namespace qs::lbm {
+
+Topology::Topology(const DomainSpec& s)
+    : nx_(s.nx), ny_(s.ny), nz_(s.nz), n_objects_(s.n_objects), faces_{s.x, s.y, s.z} {
+  using namespace d3q19;
+  if (nx_ < 1 || ny_ < 1 || nz_ < 1) throw std::invalid_argument("Topology: empty domain");
+  if (s.x == Face::pressure || s.y == Face::pressure)
+    throw std::invalid_argument("Topology: pressure faces are supported on z only");
+  if (s.z == Face::pressure && nz_ < 3) throw std::invalid_argument("Topology: pressure faces need nz >= 3");
+  const std::size_t ncell = cells();
+  if (!s.solid.empty() && s.solid.size() != ncell) throw std::invalid_argument("Topology: solid map size");
+  auto solid_at = [&](int i, int j, int k) { return s.solid.empty() ? -1 : s.solid[i + std::size_t(nx_) * (j + std::size_t(ny_) * k)]; };
+
+  // Order: bulk, then z-min layer, then z-max layer (the last two only with pressure faces).
+  const bool pz = s.z == Face::pressure;
+  cell_node_.assign(ncell, -1);
+  auto layer = [&](int k) { return !pz ? 0 : (k == 0 ? 1 : (k == nz_ - 1 ? 2 : 0)); };
+  for (int pass = 0; pass < 3; ++pass) {
+    for (int k = 0; k < nz_; ++k)
+      for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+          if (layer(k) != pass || solid_at(i, j, k) >= 0) continue;
+          cell_node_[i + std::size_t(nx_) * (j + std::size_t(ny_) * k)] = int32_t(coords_.size());
+          coords_.push_back({i, j, k});
+        }
+    if (pass == 0) bulk_end_ = coords_.size();
+    if (pass == 1) zmin_end_ = coords_.size();
+  }
+  const std::size_t N = coords_.size();
+  if (N == 0) throw std::invalid_argument("Topology: no fluid node");
+  nbr_.assign(std::size_t(Q) * N, 0);
+  const int dims[3] = {nx_, ny_, nz_};
+  for (std::size_t n = 0; n < N; ++n) {
+    nbr_[n] = int32_t(n);
+    for (int q = 1; q < Q; ++q) {
+      int src[3];
+      int wall_axis = -1, wall_side = 0;
+      bool open = false;
+      for (int a = 0; a < 3; ++a) {
+        src[a] = coords_[n][a] - c[q][a];
+        if (src[a] < 0 || src[a] >= dims[a]) {
+          const int side = src[a] < 0 ? 0 : 1;
+          if (faces_[a] == Face::periodic) {
+            src[a] = (src[a] + dims[a]) % dims[a];
+          } else if (faces_[a] == Face::pressure) {
+            open = true;
+          } else if (wall_axis < 0) {
+            wall_axis = a;
+            wall_side = side;
+          }
+        }
+      }
+      int32_t code;
+      if (open) {
+        code = kOpen;  // the pressure scheme reconstructs it (even in an edge that also meets a wall)
+      } else {
+        int object = -1;
+        if (wall_axis >= 0) object = n_objects_ + 2 * wall_axis + wall_side;
+        else object = solid_at(src[0], src[1], src[2]);
+        if (object < 0) {
+          code = cell_node_[src[0] + std::size_t(nx_) * (src[1] + std::size_t(ny_) * src[2])];
+        } else {
+          const int dir[3] = {-c[q][0], -c[q][1], -c[q][2]};
+          double qw = 0.5;
+          if (wall_axis < 0 && s.wall_distance)
+            qw = s.wall_distance(coords_[n][0], coords_[n][1], coords_[n][2], dir, object);
+          links_.push_back({int32_t(n), q, object, float(qw)});
+          code = -int32_t(links_.size());
+        }
+      }
+      nbr_[std::size_t(q) * N + n] = code;
+    }
+  }
+}
+
+std::size_t Topology::memory_bytes() const {
+  return nbr_.size() * sizeof(int32_t) + links_.size() * sizeof(Link) + coords_.size() * sizeof(coords_[0]) +
+         cell_node_.size() * sizeof(int32_t);
+}
+
+}  // namespace qs::lbm

@@ -1,0 +1,71 @@
+#pragma once
+// The fluid-node store: only fluid nodes exist. For every node n and direction q, nbr[q*N + n]
+// is the node the population q is pulled from (the node at x - c_q), or a negative code:
+//   kOpen        : x - c_q lies beyond a pressure face; the pressure scheme supplies it;
+//   -(link + 1)  : x - c_q is solid (an object or a wall); links[link] describes it.
+// Nodes are ordered bulk first, then the z-min pressure layer, then the z-max layer, so that the
+// sweep dispatches the pressure scheme once per range, not once per cell.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace qs::lbm {
+
+enum class Face { periodic, wall, pressure };
+
+struct DomainSpec {
+  int nx = 0, ny = 0, nz = 0;
+  Face x = Face::periodic, y = Face::periodic, z = Face::periodic;  // pressure only on z
+  // Per cell (i + nx*(j + ny*k)): -1 fluid, >= 0 the id of the solid object occupying it.
+  std::vector<int32_t> solid;
+  int n_objects = 0;
+  // Optional: the fraction q in (0, 1] of the link from fluid cell (i,j,k) along `dir` (pointing
+  // into the solid) at which the surface of `object` lies. Absent: 1/2 (halfway).
+  std::function<double(int i, int j, int k, const int dir[3], int object)> wall_distance;
+};
+
+struct Link {
+  int32_t node;    // fluid node receiving the bounced population
+  int32_t q;       // direction of the incoming population at that node (the solid is at x - c_q)
+  int32_t object;  // object id; walls are n_objects + {0: x-, 1: x+, 2: y-, 3: y+, 4: z-, 5: z+}
+  float qw;        // wall distance fraction along -c_q
+};
+
+class Topology {
+ public:
+  static constexpr int32_t kOpen = std::numeric_limits<int32_t>::min();
+
+  explicit Topology(const DomainSpec& spec);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+  std::size_t cells() const { return std::size_t(nx_) * ny_ * nz_; }
+  std::size_t size() const { return coords_.size(); }  // fluid nodes
+  std::size_t bulk_end() const { return bulk_end_; }
+  std::size_t zmin_end() const { return zmin_end_; }   // [bulk_end, zmin_end) is the z-min layer
+  int n_objects() const { return n_objects_; }         // spheres (walls come after)
+  int n_objects_with_walls() const { return n_objects_ + 6; }
+  Face face(int axis) const { return faces_[axis]; }
+
+  const int32_t* nbr() const { return nbr_.data(); }
+  const std::vector<Link>& links() const { return links_; }
+  const std::array<int32_t, 3>& coord(std::size_t n) const { return coords_[n]; }
+  // Fluid node index of cell (i,j,k), or -1 when solid.
+  int32_t node_at(int i, int j, int k) const { return cell_node_[i + std::size_t(nx_) * (j + std::size_t(ny_) * k)]; }
+  std::size_t memory_bytes() const;
+
+ private:
+  int nx_, ny_, nz_, n_objects_;
+  std::array<Face, 3> faces_;
+  std::size_t bulk_end_ = 0, zmin_end_ = 0;
+  std::vector<std::array<int32_t, 3>> coords_;
+  std::vector<int32_t> cell_node_;
+  std::vector<int32_t> nbr_;
+  std::vector<Link> links_;
+};
+
+}  // namespace qs::lbm
