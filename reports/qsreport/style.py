@@ -5,6 +5,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402,F401  (style.matplotlib.ticker for the scripts)
 
 DPI = 130
 SIZE = (6.4, 4.4)
