@@ -48,3 +48,12 @@ def save(fig, path):
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def log_labels(ax):
+    """Label the 2 and 5 minor ticks of log axes spanning under two decades, where matplotlib
+    would otherwise leave one or no number on the axis."""
+    for axis in (ax.xaxis, ax.yaxis):
+        if axis.get_scale() == "log":
+            axis.set_minor_formatter(matplotlib.ticker.LogFormatterSciNotation(
+                labelOnlyBase=False, minor_thresholds=(2, 0.5)))
