@@ -1,0 +1,120 @@
+"""Each figure family writes its PNGs from the fixtures, and the numbers drawn agree with what
+the fixtures were built to hold."""
+import struct
+
+import numpy as np
+import pytest
+
+import fig_forces
+import fig_grading
+import fig_stress
+import fig_tradeoff
+import fig_validation
+from conftest import FIX, ZH
+from qsreport import analysis, load
+
+
+def assert_png(path):
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    w, h = struct.unpack(">II", data[16:24])
+    assert w > 300 and h > 200, (path, w, h)
+
+
+def figures(sec, expect):
+    assert not sec.flags, sec.flags
+    assert len(sec.figures) == expect, (sec.title, sec.notes)
+    for p, caption in sec.figures:
+        assert_png(p)
+        assert caption
+
+
+def test_grading(quick_run, tmp_path):
+    run, res = quick_run
+    sec = fig_grading.draw(run, res, tmp_path)
+    figures(sec, 1)
+    assert not sec.notes  # the target law was found in the scene
+    law = load.size_distribution(load.read_scene(load.resolve_scene(res, run)))
+    assert (law["d_min"], law["d_max"], law["a"], law["b"]) == (0.4e-3, 0.8e-3, 2.0, 2.0)
+    # 200 grains drawn from the law: a Kolmogorov-type gap of a few 1/sqrt(N) at most
+    assert analysis.ks_distance(load.read_csv(run / "spheres.csv")["d"], law) < 3 / np.sqrt(200)
+
+
+def test_forces_total_crosses_one_at_classical_ic(quick_run, tmp_path):
+    run, res = quick_run
+    figures(fig_forces.draw(run, res, tmp_path), 1)
+    f = load.read_csv(run / "forces.csv")
+    # the fixture scales forces so that the total is exactly i / i_c(classical); independent
+    # check of the d^3-weighted mean through the forces and submerged weights themselves
+    w = (2600.0 - 1000.0) * np.pi / 6 * f["d"] ** 3 * 9.81
+    assert analysis.total_over_weight(f["fz_over_weight"], f["d"]) == pytest.approx(f["fz"].sum() / w.sum(), rel=1e-12)
+    i_cross = res["reference_gradient"] / analysis.total_over_weight(f["fz_over_weight"], f["d"])
+    assert i_cross == pytest.approx(res["critical_gradient_analytic"], rel=1e-12)
+
+
+def test_stress_intersection_matches_result_json(quick_run, tmp_path):
+    run, res = quick_run
+    sec = fig_stress.draw(run, res, tmp_path)
+    figures(sec, 1)
+    fits, (i_star, y_star) = fig_stress.compute(run, res)
+    # result.json was written with closed-form normal equations (make_fixtures.py), not numpy
+    assert i_star == pytest.approx(res["critical_gradient"], rel=1e-6)
+    assert abs(y_star) < 0.02  # lines built to meet near zero stress
+    for f, g in zip(fits, sorted(res["slice_fits"], key=lambda g: g["z_min"])):
+        assert f["slice"] == g["slice"] and f["points_used"] == g["points_used"]
+        assert f["slope"] == pytest.approx(g["slope"], rel=1e-9)
+        assert f["intercept"] == pytest.approx(g["intercept"], rel=1e-9)
+
+
+def test_stress_flags_a_disagreeing_result(quick_run, tmp_path):
+    run, res = quick_run
+    sec = fig_stress.draw(run, {**res, "critical_gradient": res["critical_gradient"] * 1.001}, tmp_path)
+    assert any("differs" in f for f in sec.flags)
+
+
+def test_intersection_of_exact_lines():
+    # five lines through (1.04, 0.02) with different slopes: the least-squares point is exact
+    b = np.array([-1.0, -0.8, -0.55, -0.3, -0.1])
+    a = 0.02 - b * 1.04
+    i_star, y_star = analysis.intersection(a, b)
+    assert i_star == pytest.approx(1.04, rel=1e-12) and y_star == pytest.approx(0.02, rel=1e-10)
+    assert analysis.intersection([1.0, 2.0], [-1.0, -1.0]) is None  # parallel lines
+
+
+def test_fallback_points_used(quick_run, tmp_path):
+    run, res = quick_run
+    res = {k: v for k, v in res.items() if k != "slice_fits"}
+    sec = fig_stress.draw(run, res, tmp_path)
+    assert len(sec.figures) == 1 and any("points_used" in n for n in sec.notes)
+
+
+def test_validation_figures(tmp_path):
+    v = FIX / "validation" / "out"
+    secs = fig_validation.draw_all(v, FIX / "out", tmp_path, ZH, FIX / "openfoam/poiseuille/profile.csv",
+                                   FIX / "no-yade-here")
+    by = {s.title: s for s in secs}
+    figures(by["Validation summary"], 1)
+    figures(by["Grid convergence"], 1)
+    assert len(by["Channel profiles"].figures) == 2  # validation/out and the flow run
+    for p, _ in by["Channel profiles"].figures:
+        assert_png(p)
+    if ZH.is_file():
+        figures(by["Drag on simple cubic arrays against Zick & Homsy (1982)"], 1)
+    assert by["YADE against quicksand"].notes and not by["YADE against quicksand"].figures
+
+
+def test_observed_order():
+    n = np.array([8.0, 16.0, 32.0])
+    p, _ = analysis.observed_order(n, 3.0 * n ** -2)
+    assert p == pytest.approx(2.0, rel=1e-12)
+
+
+def test_tradeoff(tmp_path):
+    sec = fig_tradeoff.draw(FIX / "validation" / "out", tmp_path)
+    figures(sec, 1)
+    t = load.read_csv(FIX / "validation" / "out" / "tradeoff.csv")
+    front = analysis.pareto_front(t["wall_time_s"], t["error"])
+    for j in range(len(t["error"])):  # no point beats a front point in both
+        for k in front:
+            assert not (t["wall_time_s"][j] < t["wall_time_s"][k] and t["error"][j] < t["error"][k])
+    assert analysis.pareto_front([1, 2, 3], [3, 1, 2]) == [0, 1]
