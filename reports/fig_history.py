@@ -69,7 +69,10 @@ def draw(db, out_dir):
     ax.set_ylabel("|error| / tolerance (–)")
     ax.set_ylim(0, None)
     ax.set_title("Validation error across commits")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0) if n_leg > 6 else None)
+    if n_leg > 6:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    else:
+        ax.legend(loc="best")
     sec.figures.append((style.save(fig, Path(out_dir) / "history_error.png"),
                         "each case's error over its own tolerance, so that all cases share one axis."))
 
@@ -91,7 +94,10 @@ def draw(db, out_dir):
     style.log_labels(ax)
     ax.set_ylabel("wall time per case (s)")
     ax.set_title("Validation run time across commits")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0) if n_leg > 6 else None)
+    if n_leg > 6:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    else:
+        ax.legend(loc="best")
     sec.figures.append((style.save(fig, Path(out_dir) / "history_time.png"),
                         "wall time of each case, per machine (times compare only on one machine)."))
 

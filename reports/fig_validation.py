@@ -175,7 +175,7 @@ def profiles(validation_dir, runs_dir, openfoam, out_dir):
                 if of[2] is not None:
                     ax2.plot(oq[0], oq[1] - _normalized(of[0], of[2], of[2])[1], "s-", mfc="none",
                              color=style.color(1), ms=3, lw=0.8, label="OpenFOAM")
-                else:
+                elif "OpenFOAM profile has no u_exact column: only its shape is compared" not in sec.notes:
                     sec.notes.append("OpenFOAM profile has no u_exact column: only its shape is compared")
         ax.set_ylabel(r"$u / u_{max}$ (exact) (–)")
         ax.set_title(f"{p.parent.name}: velocity across the channel ($u_{{max}}$ = {umax * 1e3:.3g} mm/s)")

@@ -51,9 +51,18 @@ def save(fig, path):
 
 
 def log_labels(ax):
-    """Label the 2 and 5 minor ticks of log axes spanning under two decades, where matplotlib
-    would otherwise leave one or no number on the axis."""
+    """Plain numbers (0.002, 5, 20) on log axes spanning under two decades, with the 2 and 5
+    minor ticks labelled, where matplotlib would leave one power of ten or write 6x10^0."""
+    import math
+
+    def minor(v, _):
+        m = v / 10 ** math.floor(math.log10(v)) if v > 0 else 0
+        return f"{v:g}" if round(m) in (2, 5) else ""
+
     for axis in (ax.xaxis, ax.yaxis):
-        if axis.get_scale() == "log":
-            axis.set_minor_formatter(matplotlib.ticker.LogFormatterSciNotation(
-                labelOnlyBase=False, minor_thresholds=(2, 0.5)))
+        if axis.get_scale() != "log":
+            continue
+        lo, hi = sorted(axis.get_view_interval())
+        if lo > 0 and hi / lo < 100:
+            axis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(matplotlib.ticker.FuncFormatter(minor))
