@@ -1,8 +1,215 @@
+// kind = "packing": sample the grading, place dilute on a grid, deposit under gravity (with
+// contact.deposition_friction), switch to contact.friction and relax again, then measure.
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <vector>
+
 #include "app/drivers.hpp"
 #include "core/error.hpp"
+#include "core/progress.hpp"
+#include "dem/packing.hpp"
+#include "dem/placement.hpp"
+#include "dem/psd.hpp"
+#include "dem/simulation.hpp"
+#include "io/json_out.hpp"
+#include "io/spheres_csv.hpp"
+#include "io/vtk.hpp"
+#include "scene/packing_scene.hpp"
 
 namespace qs::app {
-void run_packing(const scene::Reader& scene, const RunOptions&) {
-  scene.fail("kind", "'packing' scenes are not built yet in this version");
+namespace {
+
+io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); }
+
+io::Json mat_json(const Mat3& m) {
+  io::Json a = io::Json::array();
+  for (int r = 0; r < 3; ++r) a.push_back({m(r, 0), m(r, 1), m(r, 2)});
+  return a;
 }
+
+std::vector<io::SphereRow> rows(const dem::Simulation& sim) {
+  const auto x = sim.wrapped_positions();
+  std::vector<io::SphereRow> out;
+  out.reserve(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) out.push_back({x[i].x(), x[i].y(), x[i].z(), sim.grains().d[i]});
+  return out;
+}
+
+struct StageReport {
+  std::string name;
+  double friction = 0.0;
+  dem::RelaxResult relax;
+  double wall_s = 0.0, simulated_s = 0.0, memory_mib = 0.0;
+};
+
+StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem::RelaxCriteria& c, Progress& progress) {
+  Stopwatch sw;
+  StageReport s;
+  s.name = name;
+  s.friction = sim.law().friction;
+  const double t0 = sim.time();
+  progress.line("{}: friction {:g}, dt {:.4g} s, tolerances {:g} (unbalanced), {:g} (kinetic)", name, s.friction,
+                sim.dt(), c.unbalanced_force_ratio, c.kinetic_ratio);
+  s.relax = sim.relax(c, [&](long long steps, const dem::Equilibrium& e) {
+    progress.tick("{}: step {}, t = {:.4g} s, unbalanced {:.3g}, kinetic {:.3g}, contacts {}", name, steps,
+                  sim.time() - t0, e.unbalanced_force_ratio, e.kinetic_ratio, e.contacts);
+  });
+  s.wall_s = sw.seconds();
+  s.simulated_s = sim.time() - t0;
+  s.memory_mib = peak_memory_mib();
+  progress.line("{}: {} after {} steps ({:.4g} s simulated, {:.3g} s wall), unbalanced {:.3g}, kinetic {:.3g}", name,
+                s.relax.converged ? "converged" : "NOT converged", s.relax.steps, s.simulated_s, s.wall_s,
+                s.relax.final.unbalanced_force_ratio, s.relax.final.kinetic_ratio);
+  if (!s.relax.converged)
+    Progress::warn("{}: equilibrium not reached in relax.max_steps = {}; results are of an unsettled sample", name,
+                   c.max_steps);
+  return s;
+}
+
+io::Json stage_json(const StageReport& s) {
+  return {{"name", s.name},
+          {"friction", s.friction},
+          {"steps", s.relax.steps},
+          {"simulated_time_s", s.simulated_s},
+          {"wall_time_s", s.wall_s},
+          {"peak_memory_mib", s.memory_mib},
+          {"converged", s.relax.converged},
+          {"unbalanced_force_ratio", finite_or_null(s.relax.final.unbalanced_force_ratio)},
+          {"kinetic_ratio", s.relax.final.kinetic_ratio}};
+}
+
+}  // namespace
+
+void run_packing(const scene::Reader& scene, const RunOptions& opt) {
+  Stopwatch total;
+  const scene::PackingScene sc = scene::read_packing_scene(scene);
+  if (!(sc.gravity.g > 0.0)) scene.fail("gravity.g", "must be > 0 for a deposition");
+  scene.finish();
+  Progress progress(opt.quiet);
+
+  const dem::BetaGrading grading{sc.grains.d_min, sc.grains.d_max, sc.grains.beta_a, sc.grains.beta_b};
+  const auto diameters = dem::sample_diameters(grading, static_cast<std::size_t>(sc.grains.count), sc.grains.seed);
+  dem::Grains grains = dem::place_on_grid(diameters, sc.grains.density, sc.box.lx, sc.box.ly, sc.grains.seed);
+
+  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity,
+                      sc.contact.deposition_friction};
+  dem::SimulationOptions so;
+  so.time_step_fraction = sc.contact.time_step_fraction;
+  so.gravity = sc.gravity.g;
+  dem::Simulation sim(std::move(grains), dem::Box{sc.box.lx, sc.box.ly}, law, so);
+  io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", rows(sim));
+  progress.line("packing '{}': {} grains, {:g}-{:g} mm, box {:g} x {:g} mm, initial top {:.4g} mm", sc.name,
+                sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
+                sim.top() * 1e3);
+
+  const dem::RelaxCriteria crit{sc.relax.unbalanced_force_ratio, sc.relax.kinetic_ratio, sc.relax.max_steps,
+                                sc.relax.check_every};
+  std::vector<StageReport> stages;
+  stages.push_back(relax_stage(sim, "deposition", crit, progress));
+  if (sc.contact.friction != sc.contact.deposition_friction) {
+    sim.set_friction(sc.contact.friction);
+    stages.push_back(relax_stage(sim, "relax_with_friction", crit, progress));
+  }
+
+  Stopwatch sw_out;
+  const dem::PackingMetrics pm = dem::measure_packing(sim);
+  const dem::Equilibrium eq = sim.equilibrium();
+  const double height = pm.height;
+  const auto profile = sim.stress_profile(sc.slices.count, 0.0, height);
+  const Mat3 tensor = sim.stress_tensor(0.0, height);
+  const auto whole = sim.stress_profile(1, 0.0, height).front();
+
+  // Effective tangential regularization actually used (see dem/schemes/linear_dashpot_coulomb.hpp).
+  const auto& g = sim.grains();
+  double eta_min = std::numeric_limits<double>::infinity(), eta_max = 0.0;
+  for (const auto& c : sim.contacts()) {
+    auto inv = [&](int k) { const double r = 0.5 * g.d[k]; return 1.0 / g.m[k] + r * r / g.inertia[k]; };
+    const double mt = 1.0 / (inv(c.i) + (c.j >= 0 ? inv(c.j) : 0.0));
+    const double eta = std::min(sc.contact.tangential_viscosity, dem::kEtaCapFraction * mt / sim.dt());
+    eta_min = std::min(eta_min, eta);
+    eta_max = std::max(eta_max, eta);
+  }
+
+  io::Json j;
+  j["kind"] = "packing";
+  j["name"] = sc.name;
+  j["version"] = QS_VERSION;
+  j["scene"] = scene.source();
+  j["converged"] = stages.back().relax.converged;
+  j["porosity"] = pm.porosity;
+  j["porosity_band"] = {{"z_min", pm.band_lo}, {"z_max", pm.band_hi}, {"rule", pm.band_rule}};
+  j["porosity_whole"] = pm.porosity_whole;
+  j["coordination"] = pm.coordination;
+  j["coordination_mechanical"] = pm.coordination_mechanical;
+  j["rattlers"] = pm.rattlers;
+  j["grain_contacts"] = pm.grain_contacts;
+  j["floor_contacts"] = pm.floor_contacts;
+  j["height"] = height;
+  j["free_surface"] = pm.surface;
+  io::Json prof = io::Json::array();
+  for (const auto& s : profile)
+    prof.push_back({{"z_min", s.z_min}, {"z_max", s.z_max}, {"sigma_zz", s.sigma_zz}, {"weight_above", s.weight_above}});
+  j["stress_profile"] = prof;
+  j["stress_tensor"] = mat_json(tensor);
+  j["stress_whole"] = {{"z_min", 0.0}, {"z_max", height}, {"sigma_zz", whole.sigma_zz}, {"weight_above", whole.weight_above}};
+  j["stress_convention"] = "Eq. 1 with the total contact force (normal + tangential) on i and the branch from j to i; "
+                           "compression positive; floor contacts included; slices split each branch by length";
+  j["unbalanced_force_ratio"] = finite_or_null(eq.unbalanced_force_ratio);
+  j["kinetic_ratio"] = eq.kinetic_ratio;
+  long long steps = 0;
+  for (const auto& s : stages) steps += s.relax.steps;
+  j["steps"] = steps;
+  j["deposition_steps"] = stages.front().relax.steps;
+  j["deposition_time_s"] = stages.front().simulated_s;
+  j["simulated_time_s"] = sim.time();
+  j["time_step"] = {{"dt", sim.dt()},
+                    {"contact_duration", sim.contact_duration()},
+                    {"fraction", sc.contact.time_step_fraction},
+                    {"rule", "dt = fraction * pi sqrt(m_red / k_n), m_red of the two lightest grains"}};
+  j["tangential_regularization"] = {
+      {"eta", sc.contact.tangential_viscosity},
+      {"cap_fraction", dem::kEtaCapFraction},
+      {"eta_effective_min", finite_or_null(eta_min)},
+      {"eta_effective_max", eta_max},
+      {"rule", "eta_eff = min(eta, cap_fraction * m_t / dt), m_t the sliding mass of the contact point "
+               "(1/m_t = sum 1/m + r^2/I): the explicit viscous branch can remove at most cap_fraction of the "
+               "sliding velocity per step"}};
+  j["contact"] = {{"normal_stiffness", sc.contact.normal_stiffness},
+                  {"damping", sc.contact.damping},
+                  {"restitution", std::exp(-M_PI * sc.contact.damping / std::sqrt(1.0 - sc.contact.damping * sc.contact.damping))},
+                  {"tangential_viscosity", sc.contact.tangential_viscosity},
+                  {"friction", sc.contact.friction},
+                  {"deposition_friction", sc.contact.deposition_friction}};
+  j["tolerances"] = {{"unbalanced_force_ratio", crit.unbalanced_force_ratio}, {"kinetic_ratio", crit.kinetic_ratio}};
+  j["grains"] = {{"count", sc.grains.count},
+                 {"d_min", sc.grains.d_min},
+                 {"d_max", sc.grains.d_max},
+                 {"beta_a", sc.grains.beta_a},
+                 {"beta_b", sc.grains.beta_b},
+                 {"density", sc.grains.density},
+                 {"seed", sc.grains.seed},
+                 {"grading_ks_distance", dem::grading_ks_distance(grading, diameters)},
+                 {"volume_weighted_effective_size", dem::volume_weighted_effective_size(diameters)}};
+  j["box"] = {{"lx", sc.box.lx}, {"ly", sc.box.ly}};
+  io::Json st = io::Json::array();
+  for (const auto& s : stages) st.push_back(stage_json(s));
+
+  io::write_spheres_csv(opt.out_dir / "spheres.csv", rows(sim));
+  std::vector<double> dvals(g.d.begin(), g.d.end()), vel, omega;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      vel.push_back(g.v[i][k]);
+      omega.push_back(g.w[i][k]);
+    }
+  io::write_points_vtp(opt.out_dir / "grains.vtp", sim.wrapped_positions(),
+                       {{"diameter", 1, dvals}, {"velocity", 3, vel}, {"angular_velocity", 3, omega}});
+  st.push_back({{"name", "measure_and_write"}, {"wall_time_s", sw_out.seconds()}, {"peak_memory_mib", peak_memory_mib()}});
+  j["stages"] = st;
+  j["wall_time_s"] = total.seconds();
+  io::write_json(opt.out_dir / "result.json", j);
+  progress.line("porosity {:.4f} (bulk band {:.3g}-{:.3g} mm), coordination {:.3f}, height {:.4g} mm, wrote {}",
+                pm.porosity, pm.band_lo * 1e3, pm.band_hi * 1e3, pm.coordination, height * 1e3, opt.out_dir.string());
+}
+
 }  // namespace qs::app

@@ -1,1 +1,62 @@
-#include "scene/reader.hpp"
+#include "scene/packing_scene.hpp"
+
+#include <fmt/format.h>
+
+namespace qs::scene {
+
+GrainsSpec read_grains(const Reader& r) {
+  GrainsSpec g;
+  g.count = r.integer("grains.count", Range::closed(1, 1e8));
+  g.d_min = r.number("grains.d_min", "m", Range::positive());
+  g.d_max = r.number("grains.d_max", "m", Range::positive());
+  if (!(g.d_min < g.d_max))
+    r.fail("grains.d_min", fmt::format("{:g} m must be < grains.d_max = {:g} m", g.d_min, g.d_max));
+  g.beta_a = r.number("grains.beta_a", g.beta_a, "", Range::positive());
+  g.beta_b = r.number("grains.beta_b", g.beta_b, "", Range::positive());
+  g.density = r.number("grains.density", g.density, "kg/m^3", Range::positive());
+  g.seed = static_cast<std::uint64_t>(r.integer("grains.seed", 1, Range::closed(0, 9.0e18)));
+  return g;
+}
+
+BoxSpec read_box(const Reader& r, double d_max) {
+  BoxSpec b;
+  b.lx = r.number("box.lx", "m", Range::positive());
+  b.ly = r.number("box.ly", "m", Range::positive());
+  if (!(b.lx >= d_max)) r.fail("box.lx", fmt::format("{:g} m is narrower than grains.d_max = {:g} m", b.lx, d_max));
+  if (!(b.ly >= d_max)) r.fail("box.ly", fmt::format("{:g} m is narrower than grains.d_max = {:g} m", b.ly, d_max));
+  return b;
+}
+
+ContactSpec read_contact(const Reader& r) {
+  ContactSpec c;
+  c.normal_stiffness = r.number("contact.normal_stiffness", c.normal_stiffness, "N/m", Range::positive());
+  c.damping = r.number("contact.damping", c.damping, "", Range::half_open(0.0, 1.0));
+  c.tangential_viscosity = r.number("contact.tangential_viscosity", c.tangential_viscosity, "N s/m", Range::non_negative());
+  c.friction = r.number("contact.friction", c.friction, "", Range::non_negative());
+  c.deposition_friction = r.number("contact.deposition_friction", c.deposition_friction, "", Range::non_negative());
+  c.time_step_fraction = r.number("contact.time_step_fraction", c.time_step_fraction, "", {0.0, 0.5, true, false});
+  return c;
+}
+
+RelaxSpec read_relax(const Reader& r) {
+  RelaxSpec s;
+  s.unbalanced_force_ratio = r.number("relax.unbalanced_force_ratio", s.unbalanced_force_ratio, "", Range::positive());
+  s.kinetic_ratio = r.number("relax.kinetic_ratio", s.kinetic_ratio, "", Range::positive());
+  s.max_steps = r.integer("relax.max_steps", s.max_steps, Range::closed(1, 1e12));
+  s.check_every = r.integer("relax.check_every", s.check_every, Range::closed(1, 1e9));
+  return s;
+}
+
+PackingScene read_packing_scene(const Reader& r) {
+  PackingScene s;
+  s.name = read_name(r, "packing");
+  s.grains = read_grains(r);
+  s.box = read_box(r, s.grains.d_max);
+  s.contact = read_contact(r);
+  s.gravity = read_gravity(r);
+  s.slices = read_slices(r);
+  s.relax = read_relax(r);
+  return s;
+}
+
+}  // namespace qs::scene

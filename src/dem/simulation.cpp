@@ -1,0 +1,278 @@
+#include "dem/simulation.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace qs::dem {
+namespace {
+// Below these sizes a parallel region costs more than it saves (measured: 200 grains run 30x
+// slower on 2 busy cores with OpenMP than serially); the results are the same bits either way.
+constexpr long long kParallelMinPairs = 16384;
+constexpr long long kParallelMinGrains = 4096;
+
+double wrap(double v, double l) {
+  v = std::fmod(v, l);
+  return v < 0.0 ? v + l : (v >= l ? v - l : v);
+}
+}  // namespace
+
+Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions options)
+    : g_(std::move(grains)), box_(box), law_(law), opt_(options) {
+  const std::size_t n = g_.size();
+  if (n == 0) throw std::invalid_argument("dem::Simulation: no grains");
+  if (g_.x.size() != n || g_.v.size() != n || g_.w.size() != n || g_.m.size() != n || g_.inertia.size() != n)
+    throw std::invalid_argument("dem::Simulation: grain arrays of different lengths");
+  const double dmax = *std::max_element(g_.d.begin(), g_.d.end());
+  const double dmin = *std::min_element(g_.d.begin(), g_.d.end());
+  if (!(box_.lx >= dmax) || !(box_.ly >= dmax))
+    throw std::invalid_argument("dem::Simulation: box narrower than the largest grain");
+  if (!(law_.normal_stiffness > 0.0) || !(law_.damping >= 0.0 && law_.damping < 1.0) ||
+      !(law_.tangential_viscosity >= 0.0) || !(law_.friction >= 0.0) || !(opt_.time_step_fraction > 0.0))
+    throw std::invalid_argument("dem::Simulation: contact parameters out of range");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(g_.d[i] > 0.0) || !(g_.m[i] > 0.0) || !(g_.inertia[i] > 0.0))
+      throw std::invalid_argument("dem::Simulation: grain " + std::to_string(i) + " has no size or mass");
+    g_.x[i].x() = wrap(g_.x[i].x(), box_.lx);
+    g_.x[i].y() = wrap(g_.x[i].y(), box_.ly);
+  }
+  // Shortest contact period: the two lightest grains (a floor contact has m_red = m_i, longer).
+  std::vector<double> ms = g_.m;
+  std::partial_sort(ms.begin(), ms.begin() + std::min<std::size_t>(2, n), ms.end());
+  const double m_red = n >= 2 ? ms[0] * ms[1] / (ms[0] + ms[1]) : ms[0];
+  t_contact_ = std::numbers::pi * std::sqrt(m_red / law_.normal_stiffness);
+  dt_ = opt_.time_step_fraction * t_contact_;
+  skin_ = opt_.skin_fraction * dmin;
+
+  inv_sliding_mass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = 0.5 * g_.d[i];
+    inv_sliding_mass_[i] = 1.0 / g_.m[i] + r * r / g_.inertia[i];
+  }
+  disp_.assign(n, Vec3::Zero());
+  since_build_.assign(n, Vec3::Zero());
+  force_.assign(n, Vec3::Zero());
+  torque_.assign(n, Vec3::Zero());
+  ff_.assign(n, Vec3::Zero());
+  ftf_.assign(n, Vec3::Zero());
+  fnormal_.assign(n, 0.0);
+  factive_.assign(n, 0);
+  use_gravity();
+  pairs_ = build_pairs(g_.x, g_.d, box_.lx, box_.ly, skin_);
+}
+
+void Simulation::set_body_forces(std::vector<Vec3> forces) {
+  if (forces.size() != g_.size())
+    throw std::invalid_argument("dem::Simulation::set_body_forces: one force per grain expected");
+  body_ = std::move(forces);
+  forces_valid_ = false;
+}
+
+void Simulation::use_gravity() {
+  body_.resize(g_.size());
+  for (std::size_t i = 0; i < g_.size(); ++i) body_[i] = Vec3(0.0, 0.0, -g_.m[i] * opt_.gravity);
+  forces_valid_ = false;
+}
+
+void Simulation::set_reference() { disp_.assign(g_.size(), Vec3::Zero()); }
+
+double Simulation::max_displacement() const {
+  double m = 0.0;
+  for (const auto& d : disp_) m = std::max(m, d.norm());
+  return m;
+}
+
+void Simulation::rebuild_if_needed() {
+  double m2 = 0.0;
+  for (const auto& d : since_build_) m2 = std::max(m2, d.squaredNorm());
+  if (4.0 * m2 <= skin_ * skin_) return;  // max displacement <= skin / 2
+  for (auto& p : g_.x) {
+    p.x() = wrap(p.x(), box_.lx);
+    p.y() = wrap(p.y(), box_.ly);
+  }
+  pairs_ = build_pairs(g_.x, g_.d, box_.lx, box_.ly, skin_);
+  since_build_.assign(g_.size(), Vec3::Zero());
+}
+
+void Simulation::compute_forces() const {
+  const long long np = static_cast<long long>(pairs_.size());
+  const long long n = static_cast<long long>(g_.size());
+  pf_.resize(pairs_.size());
+  pti_.resize(pairs_.size());
+  ptj_.resize(pairs_.size());
+  pnormal_.resize(pairs_.size());
+  pactive_.resize(pairs_.size());
+  const double lx = box_.lx, ly = box_.ly, dt = dt_;
+  const ContactLaw law = law_;
+
+#pragma omp parallel for schedule(static) if (np >= kParallelMinPairs)
+  for (long long k = 0; k < np; ++k) {
+    const Pair& p = pairs_[k];
+    const Vec3 l = g_.x[p.i] - g_.x[p.j] - Vec3(p.sx * lx, p.sy * ly, 0.0);
+    const double dist = l.norm();
+    const double ri = 0.5 * g_.d[p.i], rj = 0.5 * g_.d[p.j];
+    const double gap = dist - (ri + rj);
+    if (!(gap < 0.0) || !(dist > 0.0)) {
+      pactive_[k] = 0;
+      continue;
+    }
+    const Vec3 nrm = l / dist;
+    const Vec3 vrel = g_.v[p.i] - g_.v[p.j];
+    const Vec3 vc = vrel - (ri * g_.w[p.i] + rj * g_.w[p.j]).cross(nrm);
+    const Vec3 vt = vc - vc.dot(nrm) * nrm;
+    const double mi = g_.m[p.i], mj = g_.m[p.j];
+    const ContactForce c = linear_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, mi * mj / (mi + mj),
+                                                  1.0 / (inv_sliding_mass_[p.i] + inv_sliding_mass_[p.j]), dt);
+    const Vec3 nxf = nrm.cross(c.force);
+    pf_[k] = c.force;
+    pti_[k] = -ri * nxf;
+    ptj_[k] = -rj * nxf;
+    pnormal_[k] = c.normal;
+    pactive_[k] = 1;
+  }
+
+#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
+  for (long long i = 0; i < n; ++i) {
+    const double r = 0.5 * g_.d[i];
+    const double gap = g_.x[i].z() - r;
+    if (!(gap < 0.0)) {
+      factive_[i] = 0;
+      continue;
+    }
+    const Vec3 nrm(0.0, 0.0, 1.0);
+    const Vec3 vc = g_.v[i] - r * g_.w[i].cross(nrm);
+    const Vec3 vt(vc.x(), vc.y(), 0.0);
+    const ContactForce c =
+        linear_dashpot_coulomb(law, gap, g_.v[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
+    ff_[i] = c.force;
+    ftf_[i] = -r * nrm.cross(c.force);
+    fnormal_[i] = c.normal;
+    factive_[i] = 1;
+  }
+
+  // Serial sums in a fixed order: bit-identical for any thread count.
+  std::fill(force_.begin(), force_.end(), Vec3::Zero());
+  std::fill(torque_.begin(), torque_.end(), Vec3::Zero());
+  contacts_.clear();
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pactive_[k]) continue;
+    const Pair& p = pairs_[k];
+    force_[p.i] += pf_[k];
+    force_[p.j] -= pf_[k];
+    torque_[p.i] += pti_[k];
+    torque_[p.j] += ptj_[k];
+    const Vec3 l = g_.x[p.i] - g_.x[p.j] - Vec3(p.sx * lx, p.sy * ly, 0.0);
+    contacts_.push_back({p.i, p.j, l, pf_[k], pnormal_[k]});
+  }
+  for (std::size_t i = 0; i < g_.size(); ++i) {
+    if (!factive_[i]) continue;
+    force_[i] += ff_[i];
+    torque_[i] += ftf_[i];
+    contacts_.push_back({static_cast<int>(i), -1, Vec3(0.0, 0.0, g_.x[i].z()), ff_[i], fnormal_[i]});
+  }
+  forces_valid_ = true;
+}
+
+void Simulation::step() {
+  if (!forces_valid_) compute_forces();
+  const long long n = static_cast<long long>(g_.size());
+  const double dt = dt_;
+#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
+  for (long long i = 0; i < n; ++i) {
+    g_.v[i] += (dt / g_.m[i]) * (force_[i] + body_[i]);
+    g_.w[i] += (dt / g_.inertia[i]) * torque_[i];
+    const Vec3 dx = dt * g_.v[i];
+    g_.x[i] += dx;
+    disp_[i] += dx;
+    since_build_[i] += dx;
+  }
+  time_ += dt_;
+  ++steps_;
+  forces_valid_ = false;
+  rebuild_if_needed();
+}
+
+void Simulation::run(long long n, const std::function<void(const Simulation&)>& observer, long long every) {
+  for (long long s = 1; s <= n; ++s) {
+    step();
+    if (observer && every > 0 && s % every == 0) observer(*this);
+  }
+}
+
+Equilibrium Simulation::equilibrium() const {
+  if (!forces_valid_) compute_forces();
+  Equilibrium e;
+  const std::size_t n = g_.size();
+  double unbalanced = 0.0, kinetic = 0.0, msum = 0.0, dsum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    unbalanced += (force_[i] + body_[i]).norm();
+    kinetic += 0.5 * g_.m[i] * g_.v[i].squaredNorm() + 0.5 * g_.inertia[i] * g_.w[i].squaredNorm();
+    msum += g_.m[i];
+    dsum += g_.d[i];
+  }
+  double contact = 0.0;
+  for (const auto& c : contacts_) contact += c.force.norm();
+  e.contacts = contacts_.size();
+  const double nn = static_cast<double>(n);
+  e.unbalanced_force_ratio = contact > 0.0 ? (unbalanced / nn) / (contact / static_cast<double>(e.contacts))
+                                           : std::numeric_limits<double>::infinity();
+  // Normalized by m g d with the mean mass and diameter; a weightless run uses 9.81 m/s^2.
+  const double g = opt_.gravity > 0.0 ? opt_.gravity : 9.81;
+  e.kinetic_ratio = (kinetic / nn) / ((msum / nn) * g * (dsum / nn));
+  return e;
+}
+
+RelaxResult Simulation::relax(const RelaxCriteria& c, const std::function<void(long long, const Equilibrium&)>& report) {
+  RelaxResult r;
+  const long long every = std::max<long long>(1, c.check_every);
+  while (r.steps < c.max_steps) {
+    const long long n = std::min(every, c.max_steps - r.steps);
+    run(n);
+    r.steps += n;
+    r.final = equilibrium();
+    if (report) report(r.steps, r.final);
+    if (!std::isfinite(r.final.kinetic_ratio)) throw std::runtime_error("dem: non-finite kinetic energy");
+    if (r.final.contacts > 0 && r.final.unbalanced_force_ratio < c.unbalanced_force_ratio &&
+        r.final.kinetic_ratio < c.kinetic_ratio) {
+      r.converged = true;
+      break;
+    }
+  }
+  if (r.steps == 0) r.final = equilibrium();
+  return r;
+}
+
+const std::vector<ContactRecord>& Simulation::contacts() const {
+  if (!forces_valid_) compute_forces();
+  return contacts_;
+}
+
+std::vector<Vec3> Simulation::wrapped_positions() const {
+  std::vector<Vec3> out = g_.x;
+  for (auto& p : out) {
+    p.x() = wrap(p.x(), box_.lx);
+    p.y() = wrap(p.y(), box_.ly);
+  }
+  return out;
+}
+
+double Simulation::top() const {
+  double t = 0.0;
+  for (std::size_t i = 0; i < g_.size(); ++i) t = std::max(t, g_.x[i].z() + 0.5 * g_.d[i]);
+  return t;
+}
+
+std::vector<SliceStress> Simulation::stress_profile(int slices, double z_min, double z_max) const {
+  return slice_stress(contacts(), g_.x, body_, box_.lx * box_.ly, slices, z_min, z_max);
+}
+
+Mat3 Simulation::stress_tensor(double z_min, double z_max) const {
+  return band_stress(contacts(), g_.x, box_.lx * box_.ly, z_min, z_max);
+}
+
+}  // namespace qs::dem

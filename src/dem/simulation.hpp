@@ -1,0 +1,131 @@
+#pragma once
+// The DEM simulation: grains in a column periodic in x and y above a flat floor at z = 0, the
+// paper's contact law (schemes/linear_dashpot_coulomb.hpp) between grains and with the floor,
+// leapfrog integration, linked-cell Verlet lists. SI units throughout; gravity along -z.
+//
+// Time step: dt = time_step_fraction * t_c, t_c = pi sqrt(m_red,min / k_n) the duration of an
+// undamped contact between the two lightest grains (the shortest contact period in the sample).
+//
+// Determinism: forces are computed per pair in parallel (OpenMP) into per-pair slots, then summed
+// per grain serially in pair order, so results are bit-identical for any thread count.
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "core/types.hpp"
+#include "dem/grains.hpp"
+#include "dem/neighbours.hpp"
+#include "dem/schemes/linear_dashpot_coulomb.hpp"
+#include "dem/stress.hpp"
+
+namespace qs::dem {
+
+struct Box {
+  double lx = 0.0, ly = 0.0;  // m, periodic; the floor is the plane z = 0
+};
+
+struct SimulationOptions {
+  double time_step_fraction = 0.05;  // of t_c (see above); 0.05 gives ~60 steps per contact period
+  double gravity = 9.81;             // m/s^2, along -z; sets the default body forces m g
+  double skin_fraction = 0.2;        // Verlet skin as a fraction of d_min
+};
+
+struct RelaxCriteria {
+  double unbalanced_force_ratio = 1.0e-3;  // mean |F_i| over grains / mean |f_c| over contacts
+  double kinetic_ratio = 1.0e-7;           // kinetic energy per grain / (m_mean g d_mean)
+  long long max_steps = 5'000'000;
+  long long check_every = 200;
+};
+
+struct Equilibrium {
+  double unbalanced_force_ratio = 0.0;  // +inf when there is no contact
+  double kinetic_ratio = 0.0;
+  std::size_t contacts = 0;             // grain-grain and floor contacts with overlap
+};
+
+struct RelaxResult {
+  long long steps = 0;  // steps taken by this call
+  bool converged = false;
+  Equilibrium final;
+};
+
+class Simulation {
+ public:
+  // Throws std::invalid_argument on inconsistent input (empty store, a grain below the floor, a
+  // box narrower than the largest grain); scene/ validates user input before this.
+  Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions options = {});
+
+  const Grains& grains() const { return g_; }
+  const Box& box() const { return box_; }
+  const ContactLaw& law() const { return law_; }
+  double dt() const { return dt_; }
+  double contact_duration() const { return t_contact_; }  // t_c, s
+  double time() const { return time_; }                   // simulated, s
+  long long steps() const { return steps_; }              // since construction
+  double gravity() const { return opt_.gravity; }
+
+  void set_friction(double mu) { law_.friction = mu; forces_valid_ = false; }
+  void set_law(const ContactLaw& law) { law_ = law; forces_valid_ = false; }
+
+  // The total non-contact force per grain (N), replacing the default m g along -z. The coupling
+  // passes submerged weight plus hydrodynamic forces here. Size must match the grain count.
+  void set_body_forces(std::vector<Vec3> forces);
+  void use_gravity();  // back to m g along -z
+  const std::vector<Vec3>& body_forces() const { return body_; }
+
+  // One leapfrog step: forces at x(t) with v(t - dt/2), then v(t + dt/2), then x(t + dt).
+  void step();
+  // n steps; `observer` (if given) is called after every `every` steps, e.g. to time-average
+  // stress_profile() over a window.
+  void run(long long n, const std::function<void(const Simulation&)>& observer = {}, long long every = 1);
+  // Steps until both equilibrium ratios are below their tolerances (checked every check_every
+  // steps) or max_steps. `report` (if given) sees each check.
+  RelaxResult relax(const RelaxCriteria& c, const std::function<void(long long, const Equilibrium&)>& report = {});
+  Equilibrium equilibrium() const;
+
+  // Displacement since the reference configuration (set at construction and by set_reference()),
+  // unwrapped across the periodic sides.
+  void set_reference();
+  const std::vector<Vec3>& displacement() const { return disp_; }
+  double max_displacement() const;
+
+  // The contacts at the current configuration (forces recomputed if the state changed).
+  const std::vector<ContactRecord>& contacts() const;
+  // Centres wrapped into the box [0, lx) x [0, ly).
+  std::vector<Vec3> wrapped_positions() const;
+  // Top of the highest grain, m.
+  double top() const;
+
+  // Eq. (1) stress over K slices of [z_min, z_max] and over the whole band, with weight_above
+  // from the body forces currently applied (see stress.hpp).
+  std::vector<SliceStress> stress_profile(int slices, double z_min, double z_max) const;
+  Mat3 stress_tensor(double z_min, double z_max) const;
+
+ private:
+  void compute_forces() const;
+  void rebuild_if_needed();
+
+  Grains g_;
+  Box box_;
+  ContactLaw law_;
+  SimulationOptions opt_;
+  double dt_ = 0.0, t_contact_ = 0.0, skin_ = 0.0;
+  double time_ = 0.0;
+  long long steps_ = 0;
+  std::vector<Vec3> body_;
+  std::vector<Vec3> disp_;        // since reference
+  std::vector<Vec3> since_build_;  // displacement since the last neighbour build
+
+  // Caches derived from the state (mutable: recomputed on demand by const queries).
+  std::vector<double> inv_sliding_mass_;  // 1/m + r^2/I per grain
+  std::vector<Pair> pairs_;
+  mutable bool forces_valid_ = false;
+  mutable std::vector<ContactRecord> contacts_;
+  mutable std::vector<Vec3> force_, torque_;      // contact sums per grain
+  mutable std::vector<Vec3> pf_, pti_, ptj_;      // per-pair force on i, torques on i and j
+  mutable std::vector<Vec3> ff_, ftf_;           // per-grain floor force and torque
+  mutable std::vector<double> pnormal_, fnormal_;
+  mutable std::vector<unsigned char> pactive_, factive_;
+};
+
+}  // namespace qs::dem

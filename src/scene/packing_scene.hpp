@@ -1,0 +1,60 @@
+#pragma once
+// kind = "packing": sample construction by deposition (the paper's section 2). Plain structs; the
+// readers of [grains], [box], [contact] and [relax] are reused by the quick_condition scene.
+// Defaults (used when a key is absent) are those of the paper's sample and are documented per key.
+#include <cstdint>
+#include <string>
+
+#include "scene/common.hpp"
+#include "scene/reader.hpp"
+
+namespace qs::scene {
+
+struct GrainsSpec {
+  long long count = 200;       // grains.count, >= 1 (required)
+  double d_min = 0.4e-3;       // grains.d_min, m (required)
+  double d_max = 0.8e-3;       // grains.d_max, m, > d_min (required)
+  double beta_a = 2.0;         // grains.beta_a, > 0 (default 2, the paper)
+  double beta_b = 2.0;         // grains.beta_b, > 0 (default 2)
+  double density = 2600.0;     // grains.density, kg/m^3 (default 2600, quartz sand)
+  std::uint64_t seed = 1;      // grains.seed (default 1)
+};
+GrainsSpec read_grains(const Reader& r);
+
+struct BoxSpec {
+  double lx = 0.0, ly = 0.0;  // box.lx, box.ly, m, periodic, >= d_max (required)
+};
+// d_max: the largest grain; a box narrower than it is refused (naming box.lx or box.ly).
+BoxSpec read_box(const Reader& r, double d_max);
+
+struct ContactSpec {
+  double normal_stiffness = 1.0e4;    // contact.normal_stiffness, N/m: overlaps ~1e-5 d under a sub-mm sample's weight
+  double damping = 0.5;               // contact.damping, alpha in [0, 1): e = 0.16, settles fast
+  double tangential_viscosity = 1.0;  // contact.tangential_viscosity, N s/m (eta; capped for stability, see dem/)
+  double friction = 0.3;              // contact.friction, mu >= 0 (after deposition)
+  double deposition_friction = 0.0;   // contact.deposition_friction, mu while depositing (0: a dense sample)
+  double time_step_fraction = 0.05;   // contact.time_step_fraction, dt / t_c, in (0, 0.5]
+};
+ContactSpec read_contact(const Reader& r);
+
+struct RelaxSpec {
+  double unbalanced_force_ratio = 1.0e-3;  // relax.unbalanced_force_ratio: mean unbalanced / mean contact force
+  double kinetic_ratio = 1.0e-7;           // relax.kinetic_ratio: kinetic energy per grain / (m g d)
+  long long max_steps = 5'000'000;         // relax.max_steps, per stage
+  long long check_every = 200;             // relax.check_every, steps
+};
+RelaxSpec read_relax(const Reader& r);
+
+struct PackingScene {
+  std::string name;
+  GrainsSpec grains;
+  BoxSpec box;
+  ContactSpec contact;
+  GravitySpec gravity;
+  SlicesSpec slices;
+  RelaxSpec relax;
+};
+// Reads every section of a packing scene (does not call finish(): the driver does).
+PackingScene read_packing_scene(const Reader& r);
+
+}  // namespace qs::scene
