@@ -24,6 +24,8 @@ std::vector<Pair> build_pairs(const std::vector<Vec3>& x, const std::vector<doub
   const int ncy = std::max(1, static_cast<int>(std::floor(ly / cell)));
   const int ncz = std::max(1, static_cast<int>(std::floor((zhi - zlo) / cell)) + 1);
   const double wx = lx / ncx, wy = ly / ncy;
+  // A box narrower than a cell (lx < d_max + skin) has one cell and needs images two boxes away.
+  const int kx = static_cast<int>(std::ceil(cell / wx - 1e-12)), ky = static_cast<int>(std::ceil(cell / wy - 1e-12));
   auto cx_of = [&](const Vec3& p) { return std::clamp(static_cast<int>(p.x() / wx), 0, ncx - 1); };
   auto cy_of = [&](const Vec3& p) { return std::clamp(static_cast<int>(p.y() / wy), 0, ncy - 1); };
   auto cz_of = [&](const Vec3& p) { return std::clamp(static_cast<int>((p.z() - zlo) / cell), 0, ncz - 1); };
@@ -42,9 +44,9 @@ std::vector<Pair> build_pairs(const std::vector<Vec3>& x, const std::vector<doub
     for (int oz = -1; oz <= 1; ++oz) {
       const int z = cz + oz;
       if (z < 0 || z >= ncz) continue;
-      for (int oy = -1; oy <= 1; ++oy) {
+      for (int oy = -ky; oy <= ky; ++oy) {
         const int sy = floor_div(cy + oy, ncy), y = cy + oy - sy * ncy;
-        for (int ox = -1; ox <= 1; ++ox) {
+        for (int ox = -kx; ox <= kx; ++ox) {
           const int sx = floor_div(cx + ox, ncx), xx = cx + ox - sx * ncx;
           const std::size_t c = (static_cast<std::size_t>(z) * ncy + y) * ncx + xx;
           for (int j = head[c]; j >= 0; j = next[j]) {

@@ -16,7 +16,8 @@ struct Pair {
 
 // All pairs whose surfaces are closer than `skin`. Positions must be wrapped into [0, lx) x [0, ly).
 // The cell size is at least d_max + skin, so the 27 neighbouring cells (with periodic wrapping; a
-// box of only one or two cells still yields each image once) contain every candidate.
+// box of only one or two cells still yields each image once, and a box narrower than one cell
+// looks two images away) contain every candidate.
 std::vector<Pair> build_pairs(const std::vector<Vec3>& x, const std::vector<double>& d, double lx, double ly,
                               double skin);
 

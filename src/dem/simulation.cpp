@@ -58,6 +58,8 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
   since_build_.assign(n, Vec3::Zero());
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
+  acc_.assign(n, Vec3::Zero());
+  ang_acc_.assign(n, Vec3::Zero());
   ff_.assign(n, Vec3::Zero());
   ftf_.assign(n, Vec3::Zero());
   fnormal_.assign(n, 0.0);
@@ -109,6 +111,17 @@ void Simulation::compute_forces() const {
   pactive_.resize(pairs_.size());
   const double lx = box_.lx, ly = box_.ly, dt = dt_;
   const ContactLaw law = law_;
+  // Velocities at time t for the velocity-dependent terms: v(t - dt/2) + (dt/2) a(t - dt), a
+  // second-order prediction. Using the stored half-step velocity itself would lag the dashpot by
+  // dt/2, a first-order error of about alpha * omega * dt in the restitution coefficient (8% at
+  // alpha = 0.5 and dt = t_c / 20).
+  vp_.resize(g_.size());
+  wp_.resize(g_.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
+  for (long long i = 0; i < n; ++i) {
+    vp_[i] = g_.v[i] + (0.5 * dt) * acc_[i];
+    wp_[i] = g_.w[i] + (0.5 * dt) * ang_acc_[i];
+  }
 
 #pragma omp parallel for schedule(static) if (np >= kParallelMinPairs)
   for (long long k = 0; k < np; ++k) {
@@ -122,8 +135,8 @@ void Simulation::compute_forces() const {
       continue;
     }
     const Vec3 nrm = l / dist;
-    const Vec3 vrel = g_.v[p.i] - g_.v[p.j];
-    const Vec3 vc = vrel - (ri * g_.w[p.i] + rj * g_.w[p.j]).cross(nrm);
+    const Vec3 vrel = vp_[p.i] - vp_[p.j];
+    const Vec3 vc = vrel - (ri * wp_[p.i] + rj * wp_[p.j]).cross(nrm);
     const Vec3 vt = vc - vc.dot(nrm) * nrm;
     const double mi = g_.m[p.i], mj = g_.m[p.j];
     const ContactForce c = linear_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, mi * mj / (mi + mj),
@@ -145,10 +158,10 @@ void Simulation::compute_forces() const {
       continue;
     }
     const Vec3 nrm(0.0, 0.0, 1.0);
-    const Vec3 vc = g_.v[i] - r * g_.w[i].cross(nrm);
+    const Vec3 vc = vp_[i] - r * wp_[i].cross(nrm);
     const Vec3 vt(vc.x(), vc.y(), 0.0);
     const ContactForce c =
-        linear_dashpot_coulomb(law, gap, g_.v[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
+        linear_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
     ff_[i] = c.force;
     ftf_[i] = -r * nrm.cross(c.force);
     fnormal_[i] = c.normal;
@@ -184,8 +197,10 @@ void Simulation::step() {
   const double dt = dt_;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
   for (long long i = 0; i < n; ++i) {
-    g_.v[i] += (dt / g_.m[i]) * (force_[i] + body_[i]);
-    g_.w[i] += (dt / g_.inertia[i]) * torque_[i];
+    acc_[i] = (force_[i] + body_[i]) / g_.m[i];
+    ang_acc_[i] = torque_[i] / g_.inertia[i];
+    g_.v[i] += dt * acc_[i];
+    g_.w[i] += dt * ang_acc_[i];
     const Vec3 dx = dt * g_.v[i];
     g_.x[i] += dx;
     disp_[i] += dx;

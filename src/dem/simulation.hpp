@@ -73,7 +73,8 @@ class Simulation {
   void use_gravity();  // back to m g along -z
   const std::vector<Vec3>& body_forces() const { return body_; }
 
-  // One leapfrog step: forces at x(t) with v(t - dt/2), then v(t + dt/2), then x(t + dt).
+  // One leapfrog step: forces at x(t) with v(t) predicted as v(t - dt/2) + (dt/2) a(t - dt), then
+  // v(t + dt/2), then x(t + dt). Second order, one force evaluation per step.
   void step();
   // n steps; `observer` (if given) is called after every `every` steps, e.g. to time-average
   // stress_profile() over a window.
@@ -115,6 +116,7 @@ class Simulation {
   std::vector<Vec3> body_;
   std::vector<Vec3> disp_;        // since reference
   std::vector<Vec3> since_build_;  // displacement since the last neighbour build
+  std::vector<Vec3> acc_, ang_acc_;  // accelerations of the last step (for the velocity prediction)
 
   // Caches derived from the state (mutable: recomputed on demand by const queries).
   std::vector<double> inv_sliding_mass_;  // 1/m + r^2/I per grain
@@ -122,6 +124,7 @@ class Simulation {
   mutable bool forces_valid_ = false;
   mutable std::vector<ContactRecord> contacts_;
   mutable std::vector<Vec3> force_, torque_;      // contact sums per grain
+  mutable std::vector<Vec3> vp_, wp_;             // velocities predicted at t for the law
   mutable std::vector<Vec3> pf_, pti_, ptj_;      // per-pair force on i, torques on i and j
   mutable std::vector<Vec3> ff_, ftf_;           // per-grain floor force and torque
   mutable std::vector<double> pnormal_, fnormal_;

@@ -1,0 +1,39 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "dem/neighbours.hpp"
+
+// The linked-cell list equals a brute-force search over all periodic images, including boxes of
+// one and two cells per direction where a pair meets through several images.
+TEST(Neighbours, MatchesBruteForceAllImages) {
+  std::mt19937_64 rng(3);
+  auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (double l : {0.82e-3, 1.7e-3, 3.1e-3, 6.0e-3}) {  // all >= d_max, the precondition
+    const int n = 120;
+    std::vector<qs::Vec3> x(n);
+    std::vector<double> d(n);
+    for (int i = 0; i < n; ++i) {
+      d[i] = 0.4e-3 + 0.4e-3 * u();
+      x[i] = qs::Vec3(l * u(), 1.13 * l * u(), 5e-3 * u());
+    }
+    const double skin = 0.08e-3;
+    const auto pairs = qs::dem::build_pairs(x, d, l, 1.13 * l, skin);
+    std::set<std::tuple<int, int, int, int>> got, want;
+    for (const auto& p : pairs) got.insert({p.i, p.j, p.sx, p.sy});
+    EXPECT_EQ(got.size(), pairs.size()) << "duplicate pair";
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < n; ++j)
+        for (int sx = -3; sx <= 3; ++sx)
+          for (int sy = -3; sy <= 3; ++sy) {
+            if (i == j && !(sx > 0 || (sx == 0 && sy > 0))) continue;
+            const qs::Vec3 xj = x[j] + qs::Vec3(sx * l, sy * 1.13 * l, 0);
+            const double reach = 0.5 * (d[i] + d[j]) + skin;
+            if ((x[i] - xj).squaredNorm() < reach * reach) want.insert({i, j, sx, sy});
+          }
+    EXPECT_EQ(got, want) << "box " << l;
+  }
+}
