@@ -9,6 +9,7 @@ namespace qs::app {
 struct RunOptions {
   std::filesystem::path out_dir;  // resolved: --out or out/<scene name>
   std::string scene_name;
+  std::string scene_path;
   bool quiet = false;
 };
 

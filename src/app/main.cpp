@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     opt.scene_name = qs::scene::read_name(reader, "unnamed");
     opt.out_dir = out_dir.empty() ? std::filesystem::path("out") / opt.scene_name : std::filesystem::path(out_dir);
     opt.quiet = quiet;
+    opt.scene_path = scene_path;
     if (kind == "flow") qs::app::run_flow(reader, opt);
     else if (kind == "packing") qs::app::run_packing(reader, opt);
     else qs::app::run_quick(reader, opt);

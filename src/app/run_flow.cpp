@@ -1,5 +1,290 @@
+// kind = "flow": channel, duct, sphere array or packing; steady flow; result.json (+ profile.csv
+// for channels and ducts, forces.csv for packings).
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+
 #include "app/drivers.hpp"
+#include "app/result_common.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/units.hpp"
+#include "coupling/fixed_bed.hpp"
+#include "geometry/grid.hpp"
+#include "io/json_out.hpp"
+#include "io/spheres_csv.hpp"
+#include "lbm/schemes.hpp"
+#include "lbm/solver.hpp"
+#include "lbm/steady.hpp"
+#include "scene/flow_scene.hpp"
+
 namespace qs::app {
-void run_flow(const scene::Reader& scene, const RunOptions&) { scene.fail("kind", "'flow' not built yet"); }
-void print_schemes() {}
+namespace {
+
+// Flow rate of a square duct of side s under gradient G (Pa/m): the classical series,
+// Q = (4 G a^4 / 3 mu) [1 - (192 / pi^5) sum_{n odd} tanh(n pi / 2) / n^5], a = s/2.
+double duct_flow_rate(double G, double mu, double s) {
+  const double a = s / 2;
+  double sum = 0;
+  for (int n = 1; n < 200; n += 2) sum += std::tanh(n * M_PI / 2) / std::pow(n, 5);
+  return 4 * G * std::pow(a, 4) / (3 * mu) * (1 - 192 / std::pow(M_PI, 5) * sum);
+}
+
+}  // namespace
+
+void run_flow(const scene::Reader& reader, const RunOptions& opt) {
+  Stopwatch total;
+  const scene::SchemeNames names{lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
+                                 lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
+  const auto sc = scene::read_flow_scene(reader, names);
+  reader.finish();
+  Progress progress(opt.quiet);
+  StageLog stages;
+  const auto& geo = sc.geometry;
+  const double mu = sc.fluid.density * sc.fluid.kinematic_viscosity;
+
+  // ---- geometry -> grid, faces, spheres
+  Stopwatch sw;
+  geometry::Grid grid;
+  std::vector<geometry::Sphere> spheres;
+  lbm::Face fx = lbm::Face::periodic, fy = lbm::Face::periodic, fz = lbm::Face::periodic;
+  const bool pressure_driven = sc.drive.pressure_drop.has_value();
+  double char_length = 0;  // for the Reynolds number
+  int n_per_cell = 0;
+  if (geo.type == "channel" || geo.type == "duct") {
+    const bool duct = geo.type == "duct";
+    const double w = duct ? geo.side : geo.width;
+    const int n = duct ? geo.nodes_per_side : geo.nodes_per_width;
+    grid.dx = w / n;
+    grid.nx = n;
+    grid.ny = duct ? n : 1;
+    fx = lbm::Face::wall;
+    if (duct) fy = lbm::Face::wall;
+    if (pressure_driven) {
+      fz = lbm::Face::pressure;
+      grid.nz = std::max(3, int(std::lround(geo.length / grid.dx)));
+    } else {
+      grid.nz = 1;
+    }
+    char_length = w;
+  } else if (geo.type == "sphere_array") {
+    n_per_cell = geometry::spheres_per_cell(geo.arrangement);
+    const double L = geo.diameter * std::cbrt(n_per_cell * M_PI / (6 * geo.solid_fraction));
+    const int n = std::max(3, int(std::lround(geo.nodes_per_diameter * L / geo.diameter)));
+    grid.dx = L / n;
+    grid.nx = grid.ny = grid.nz = n;
+    const Vec3 off = grid.dx * Vec3(geo.offset[0], geo.offset[1], geo.offset[2]);
+    for (const auto& c : geometry::array_centres(geo.arrangement, L, off)) spheres.push_back({c, geo.diameter / 2});
+    char_length = geo.diameter;
+  } else {  // packing
+    const auto rows = io::read_spheres_csv(geo.file);
+    double dmin = 1e300, dsum = 0;
+    for (const auto& r : rows) {
+      dmin = std::min(dmin, r.d);
+      dsum += r.d;
+    }
+    const auto& b = geo.box;
+    grid.nx = std::max(1, int(std::lround(b[0] * geo.nodes_per_d_min / dmin)));
+    grid.dx = b[0] / grid.nx;
+    grid.ny = std::max(1, int(std::lround(b[1] / grid.dx)));
+    grid.nz = std::max(3, int(std::lround(b[2] / grid.dx)));
+    if (std::abs(grid.ny * grid.dx - b[1]) > 1e-6 * b[1])
+      reader.fail("geometry.box", fmt::format("ly = {:g} m is not a whole number of lattice spacings dx = lx/nx = {:g} m", b[1], grid.dx));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& r = rows[i];
+      if (r.x < 0 || r.x > b[0] || r.y < 0 || r.y > b[1] || r.z - r.d / 2 < 0 || r.z + r.d / 2 > b[2])
+        throw InputError(fmt::format("{}:{}: sphere at ({:g}, {:g}, {:g}) m, d = {:g} m lies outside the box "
+                                     "[0, {:g}] x [0, {:g}] x [0, {:g}] (geometry.box; z is not periodic)",
+                                     geo.file.string(), i + 2, r.x, r.y, r.z, r.d, b[0], b[1], b[2]));
+      spheres.push_back({Vec3(r.x, r.y, r.z), r.d / 2});
+    }
+    if (pressure_driven) fz = lbm::Face::pressure;
+    char_length = dsum / double(rows.size());
+  }
+  const Units units = Units::from_dx_tau(grid.dx, sc.lattice.tau, sc.fluid.kinematic_viscosity, sc.fluid.density);
+  const bool want_q = sc.lattice.solid_boundary != "halfway_bounce_back";
+  lbm::DomainSpec domain = coupling::sphere_domain(spheres, grid, fx, fy, fz, want_q);
+  if (fz == lbm::Face::pressure)
+    for (std::size_t c = 0; c < domain.solid.size(); ++c) {
+      const std::size_t k = c / (std::size_t(grid.nx) * grid.ny);
+      if (domain.solid[c] >= 0 && (k == 0 || k + 1 == std::size_t(grid.nz)))
+        reader.fail("geometry.box", "spheres reach the pressure faces z = 0 or z = lz: leave fluid layers above and below");
+    }
+  lbm::Topology topo(domain);
+  stages.add("geometry", sw.seconds());
+  progress.line("{}: {} x {} x {} lattice, {} fluid nodes, dx = {:.4g} m, dt = {:.4g} s", sc.name, grid.nx, grid.ny,
+                grid.nz, topo.size(), units.dx(), units.dt());
+
+  // ---- solver and drive
+  lbm::CollisionParams cp;
+  cp.tau = sc.lattice.tau;
+  cp.magic = sc.lattice.magic;
+  cp.bulk_tau = sc.lattice.bulk_tau;
+  lbm::SchemeChoice schemes{sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary,
+                            sc.lattice.precision};
+  auto solver = lbm::make_solver(topo, schemes, cp);
+  double G_lu = 0;  // driving gradient, lattice units (force density or pressure gradient)
+  double dp_lu = 0;
+  const double Lz_lu = fz == lbm::Face::pressure ? grid.nz - 1 : grid.nz;  // distance over which dp acts
+  if (pressure_driven) {
+    dp_lu = units.pressure_to_lu(*sc.drive.pressure_drop);
+    G_lu = dp_lu / Lz_lu;
+  } else {
+    G_lu = units.force_density_to_lu(*sc.drive.body_force);
+    dp_lu = G_lu * Lz_lu;
+  }
+  if (fz == lbm::Face::pressure) {
+    const double drho = 3 * dp_lu;
+    solver->set_pressure_densities(1 + drho / 2, 1 - drho / 2);
+    solver->initialize(1 + drho / 2, 1 - drho / 2, {0, 0, 0});
+  } else {
+    solver->set_body_force({0, 0, G_lu});  // a mean pressure gradient in a periodic cell is a body force
+  }
+
+  // ---- steady state
+  sw = Stopwatch();
+  lbm::SteadyOptions so;
+  so.max_steps = sc.run.max_steps;
+  so.tolerance = sc.run.tolerance;
+  so.check_every = sc.run.check_every;
+  const auto rep = lbm::run_to_steady(*solver, so, [&](long step, double res, const lbm::Health& h) {
+    progress.tick("  step {:>8}  residual {:.2e}  max|u| {:.2e} lu  rho [{:.6f}, {:.6f}]", step, res, h.u_max, h.rho_min,
+                  h.rho_max);
+  });
+  const double t_solve = sw.seconds();
+  stages.add("lbm", t_solve);
+  if (!rep.converged)
+    Progress::warn("{}: not converged after {} steps (residual {:.2e} > run.tolerance {:.1e}); raise run.max_steps",
+                   sc.name, rep.steps, rep.residual, sc.run.tolerance);
+  progress.line("  {} after {} steps, {:.1f} s ({:.1f} MLUPS)", rep.converged ? "converged" : "stopped", rep.steps, t_solve,
+                double(topo.size()) * double(rep.steps) / t_solve / 1e6);
+
+  // ---- results
+  const auto m = solver->moments();
+  const auto forces = solver->object_forces({});
+  const double cells = double(topo.cells());
+  const double U_lu = m.velocity_sum[2] / cells;
+  const double nu_lu = units.nu_lu();
+  std::array<double, 3> Fsum{};
+  for (const auto& f : forces)
+    for (int a = 0; a < 3; ++a) Fsum[a] += f.force[a];
+  const double area_lu = double(grid.nx) * grid.ny;
+  const double drive_lu = fz == lbm::Face::pressure ? dp_lu * area_lu : G_lu * double(topo.size());
+  const double porosity = double(topo.size()) / cells;
+
+  io::Json j = result_header("flow", sc.name, opt);
+  j["porosity"] = porosity;
+  j["solid_fraction"] = geo.type == "sphere_array" ? geo.solid_fraction : 1 - porosity;
+  j["superficial_velocity"] = units.velocity_to_si(U_lu);
+  j["interstitial_velocity"] = units.velocity_to_si(m.velocity_sum[2] / double(topo.size()));
+  j["permeability"] = U_lu != 0 ? nu_lu * U_lu / G_lu * grid.dx * grid.dx : 0.0;
+  j["total_force"] = {units.force_to_si(Fsum[0]), units.force_to_si(Fsum[1]), units.force_to_si(Fsum[2])};
+  j["driving_force"] = units.force_to_si(drive_lu);
+  j["force_balance_error"] = drive_lu != 0 ? std::abs(Fsum[2] - drive_lu) / drive_lu : 0.0;
+  j["steps"] = rep.steps;
+  j["converged"] = rep.converged;
+  j["residual"] = rep.residual;
+  const double umax = solver->health().u_max;
+  j["mach"] = umax / std::sqrt(1.0 / 3.0);
+  j["reynolds"] = std::abs(units.velocity_to_si(U_lu)) * char_length / sc.fluid.kinematic_viscosity;
+  j["pressure_drop_lu"] = dp_lu;
+  j["pressure_drop"] = units.pressure_to_si(dp_lu);
+  j["body_force_lu"] = fz == lbm::Face::pressure ? 0.0 : G_lu;
+  j["mlups"] = double(topo.size()) * double(rep.steps) / t_solve / 1e6;
+  j["fluid_nodes"] = topo.size();
+  j["lattice"] = {{"collision", schemes.collision}, {"tau", cp.tau}, {"magic", cp.magic},
+                  {"solid_boundary", schemes.solid}, {"pressure_boundary", schemes.pressure},
+                  {"precision", schemes.precision}, {"nx", grid.nx}, {"ny", grid.ny}, {"nz", grid.nz}};
+  j["units"] = units_json(units);
+  j["geometry"] = {{"type", geo.type}};
+  if (geo.type == "sphere_array") {
+    // The whole force per sphere of the pressure-driven problem: momentum exchange (G V_fluid in
+    // total) plus the mean-pressure part G V_solid, i.e. G V_cell / n at steady state.
+    double Fs = 0;
+    for (std::size_t i = 0; i < spheres.size(); ++i) Fs += forces[i].force[2];
+    const double v_solid = cells - double(topo.size());
+    const double F_sphere = units.force_to_si((Fs + G_lu * v_solid) / double(n_per_cell));
+    const double U = units.velocity_to_si(U_lu);
+    j["drag_K"] = F_sphere / (6 * M_PI * mu * (geo.diameter / 2) * U);
+    j["force_per_sphere"] = F_sphere;
+    j["geometry"]["arrangement"] = geo.arrangement;
+    j["geometry"]["solid_fraction"] = geo.solid_fraction;
+    j["geometry"]["diameter"] = geo.diameter;
+    j["geometry"]["nodes_per_diameter"] = geo.diameter / grid.dx;
+    j["geometry"]["cell_nodes"] = grid.nx;
+    j["geometry"]["lattice_solid_fraction"] = 1 - porosity;
+    j["geometry"]["offset"] = geo.offset;
+  }
+  if (geo.type == "channel" || geo.type == "duct") {
+    const bool duct = geo.type == "duct";
+    const int k = grid.nz / 2;
+    std::vector<double> rho, u;
+    solver->fields(rho, u);
+    const double G_si = units.force_density_to_si(G_lu);  // Pa/m, equal for both drives
+    double q_lu = 0;
+    for (int jj = 0; jj < grid.ny; ++jj)
+      for (int i = 0; i < grid.nx; ++i) q_lu += u[3 * std::size_t(topo.node_at(i, jj, k)) + 2];
+    const double w = duct ? geo.side : geo.width;
+    const double Q = units.velocity_to_si(q_lu) * grid.dx * (duct ? grid.dx : 1.0);
+    const double Qex = duct ? duct_flow_rate(G_si, mu, w) : G_si * w * w * w / (12 * mu);
+    j["flow_rate"] = Q;
+    j["flow_rate_exact"] = Qex;
+    j["flow_rate_error"] = (Q - Qex) / Qex;
+    std::filesystem::create_directories(opt.out_dir);
+    std::ofstream prof(opt.out_dir / "profile.csv");
+    prof << "x,u,u_exact\n";
+    double e2 = 0, n2 = 0;
+    const int jmid = grid.ny / 2;
+    for (int i = 0; i < grid.nx; ++i) {
+      const double x = (i + 0.5) * grid.dx;
+      const double uu = units.velocity_to_si(u[3 * std::size_t(topo.node_at(i, jmid, k)) + 2]);
+      double ue = G_si / (2 * mu) * x * (w - x);
+      if (duct) {  // series solution on the mid-line y = s/2
+        const double a = w / 2, X = x - a;
+        double sum = 0;
+        for (int n = 1; n < 200; n += 2)
+          sum += std::pow(-1.0, (n - 1) / 2) * (1 - 1 / std::cosh(n * M_PI / 2)) * std::cos(n * M_PI * X / (2 * a)) /
+                 std::pow(n, 3);
+        ue = 16 * G_si * a * a / (mu * std::pow(M_PI, 3)) * sum;
+      }
+      prof << fmt::format("{:.10g},{:.10g},{:.10g}\n", x, uu, ue);
+      e2 += (uu - ue) * (uu - ue);
+      n2 += ue * ue;
+    }
+    j["profile_l2_error"] = std::sqrt(e2 / n2);
+    j["geometry"]["width"] = w;
+    j["geometry"]["nodes"] = duct ? geo.nodes_per_side : geo.nodes_per_width;
+  }
+  if (geo.type == "packing") {
+    std::filesystem::create_directories(opt.out_dir);
+    std::ofstream fc(opt.out_dir / "forces.csv");
+    fc << "id,d,x,y,z,fx,fy,fz\n";
+    for (std::size_t i = 0; i < spheres.size(); ++i) {
+      const auto& s = spheres[i];
+      const auto& f = forces[i].force;
+      fc << fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", i, 2 * s.radius, s.centre[0],
+                        s.centre[1], s.centre[2], units.force_to_si(f[0]), units.force_to_si(f[1]),
+                        units.force_to_si(f[2]));
+    }
+    j["geometry"]["file"] = geo.file.string();
+    j["geometry"]["spheres"] = spheres.size();
+    j["geometry"]["nodes_per_d_min"] = geo.nodes_per_d_min;
+    j["geometry"]["box"] = geo.box;
+  }
+  stages.add("output", 0.0);
+  j["stages"] = stages.json();
+  j["wall_time_s"] = total.seconds();
+  io::write_json(opt.out_dir / "result.json", j);
+  progress.line("  wrote {}", (opt.out_dir / "result.json").string());
+}
+
+void print_schemes() {
+  for (const auto& s : lbm::all_schemes()) {
+    fmt::print("{:<18} {:<22} order {}\n", s.kind, s.name, s.order);
+    fmt::print("{:<18} {:<22} {}\n", "", "", s.summary);
+    fmt::print("{:<18} {:<22} ref: {}\n", "", "", s.reference);
+    fmt::print("{:<18} {:<22} caveats: {}\n\n", "", "", s.caveats);
+  }
+}
+
 }  // namespace qs::app

@@ -1,0 +1,102 @@
+#include "coupling/fixed_bed.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace qs::coupling {
+
+lbm::DomainSpec sphere_domain(const std::vector<geometry::Sphere>& spheres, const geometry::Grid& g,
+                              lbm::Face x, lbm::Face y, lbm::Face z, bool wall_distances) {
+  lbm::DomainSpec d;
+  d.nx = g.nx;
+  d.ny = g.ny;
+  d.nz = g.nz;
+  d.x = x;
+  d.y = y;
+  d.z = z;
+  d.solid = geometry::voxelize(spheres, g);
+  d.n_objects = int(spheres.size());
+  if (wall_distances)
+    d.wall_distance = [&spheres, g](int i, int j, int k, const int dir[3], int object) {
+      return geometry::link_fraction(spheres[std::size_t(object)], g, i, j, k, dir);
+    };
+  return d;
+}
+
+FixedBed::FixedBed(FixedBedSpec spec)
+    : spec_(std::move(spec)),
+      units_(Units::from_dx_tau(spec_.grid.dx, spec_.params.tau, spec_.nu, spec_.rho)) {
+  const auto& g = spec_.grid;
+  auto d = sphere_domain(spec_.spheres, g, lbm::Face::periodic, lbm::Face::periodic, lbm::Face::pressure,
+                         spec_.schemes.solid != "halfway_bounce_back");
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      for (int k : {0, g.nz - 1})
+        if (d.solid[i + std::size_t(g.nx) * (j + std::size_t(g.ny) * k)] >= 0)
+          throw InputError(fmt::format(
+              "a grain reaches the pressure face at z = {:.4g} m: the flow domain needs fluid layers above and "
+              "below the grains",
+              g.node(i, j, k)[2]));
+  solid_ = d.solid;
+  topo_ = std::make_unique<lbm::Topology>(d);
+  try {
+    solver_ = lbm::make_solver(*topo_, spec_.schemes, spec_.params);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  for (const auto& s : spec_.spheres) centres_lu_.push_back(geometry::to_lattice(s.centre, g));
+}
+
+double FixedBed::lattice_porosity(double z0, double z1) const {
+  const auto& g = spec_.grid;
+  std::size_t fluid = 0, all = 0;
+  for (int k = 0; k < g.nz; ++k) {
+    const double z = g.node(0, 0, k)[2];
+    if (z < z0 || z >= z1) continue;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        ++all;
+        fluid += solid_[i + std::size_t(g.nx) * (j + std::size_t(g.ny) * k)] < 0;
+      }
+  }
+  return all ? double(fluid) / double(all) : 1.0;
+}
+
+FixedBedSolution FixedBed::solve(double dp, Progress& progress) {
+  Stopwatch sw;
+  const auto& g = spec_.grid;
+  FixedBedSolution s;
+  s.pressure_drop = dp;
+  s.pressure_drop_lu = units_.pressure_to_lu(dp);
+  s.gradient_length = (g.nz - 1) * g.dx;
+  const double drho = 3.0 * s.pressure_drop_lu;
+  const double r0 = 1 + drho / 2, r1 = 1 - drho / 2;
+  solver_->set_pressure_densities(r0, r1);
+  if (solver_->steps_done() == 0) solver_->initialize(r0, r1, {0, 0, 0});
+  const long start = solver_->steps_done();
+  auto rep = lbm::run_to_steady(*solver_, spec_.steady, [&](long step, double res, const lbm::Health& h) {
+    progress.tick("  lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
+  });
+  s.steps = rep.steps - start;
+  s.converged = rep.converged;
+  s.residual = rep.residual;
+  const auto f = solver_->object_forces(centres_lu_);
+  for (std::size_t i = 0; i < spec_.spheres.size(); ++i) {
+    Vec3 F(f[i].force[0], f[i].force[1], f[i].force[2]);
+    Vec3 T(f[i].torque[0], f[i].torque[1], f[i].torque[2]);
+    s.force.push_back(units_.force_to_si(1.0) * F);
+    s.torque.push_back(units_.torque_to_si(1.0) * T);
+    s.total += s.force.back();
+  }
+  const auto m = solver_->moments();
+  s.superficial_velocity = units_.velocity_to_si(m.velocity_sum[2] / double(topo_->cells()));
+  s.interstitial_velocity = units_.velocity_to_si(m.velocity_sum[2] / double(topo_->size()));
+  s.u_max_lu = solver_->health().u_max;
+  s.wall_time_s = sw.seconds();
+  return s;
+}
+
+}  // namespace qs::coupling

@@ -1,0 +1,68 @@
+#pragma once
+// kind = "flow": a fixed geometry, a drive, a lattice; steady Stokes/Navier-Stokes flow.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/common.hpp"
+
+namespace qs::scene {
+
+// Names the registry knows; the driver passes them in so that scene/ stays free of lbm/.
+struct SchemeNames {
+  std::vector<std::string> collision, solid_boundary, pressure_boundary;
+};
+
+struct LatticeSpec {
+  std::string collision = "trt";
+  double tau = 1.0;
+  double magic = 3.0 / 16.0;
+  double bulk_tau = 1.0;
+  std::string solid_boundary = "halfway_bounce_back";
+  std::string pressure_boundary = "zou_he";
+  std::string precision = "double";
+};
+// Reads [lattice] collision/tau/magic/solid_boundary/pressure_boundary/precision.
+LatticeSpec read_lattice(const Reader& r, const SchemeNames& names);
+
+struct GeometrySpec {
+  std::string type;  // channel | duct | sphere_array | packing
+  // channel
+  double width = 0;
+  int nodes_per_width = 0;
+  // duct
+  double side = 0;
+  int nodes_per_side = 0;
+  // channel/duct: length along z (pressure-driven only), m; default = width (side)
+  double length = 0;
+  // sphere_array
+  std::string arrangement = "sc";
+  double solid_fraction = 0;
+  double diameter = 0;
+  double nodes_per_diameter = 0;
+  std::array<double, 3> offset{0, 0, 0};  // lattice nodes
+  // packing
+  std::filesystem::path file;
+  std::array<double, 3> box{0, 0, 0};
+  double nodes_per_d_min = 0;
+};
+
+struct DriveSpec {
+  std::optional<double> pressure_drop;  // Pa across the domain along z
+  std::optional<double> body_force;     // N/m^3 along z
+};
+
+struct FlowScene {
+  std::string name;
+  FluidSpec fluid;
+  LatticeSpec lattice;
+  GeometrySpec geometry;
+  DriveSpec drive;
+  RunSpec run;
+};
+
+FlowScene read_flow_scene(const Reader& r, const SchemeNames& names);
+
+}  // namespace qs::scene
