@@ -1,0 +1,17 @@
+#!/bin/bash
+# Regenerate the YADE packing references: 3 seeds x friction {0.5, 0.0}, one YADE at a time,
+# single-threaded (-j1 is bit-reproducible), then summary.json. Scratch (IPython history etc.)
+# goes to $QS_SCRATCH or /tmp/quicksand_ref.
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")" && pwd)
+SCR=${QS_SCRATCH:-/tmp/quicksand_ref}/yade_packing
+mkdir -p "$SCR"
+export IPYTHONDIR="$SCR/ipython" MPLCONFIGDIR="$SCR/mpl"
+for mu in 0.5 0; do
+    for seed in 1 2 3; do
+        yade -n -x -j1 "$HERE/deposit.py" seed=$seed friction=$mu out="$HERE" > "$SCR/log_seed${seed}_mu${mu}.txt" 2>&1 \
+            || { tail -20 "$SCR/log_seed${seed}_mu${mu}.txt"; exit 1; }
+        grep '^DONE' "$SCR/log_seed${seed}_mu${mu}.txt"
+    done
+done
+/usr/bin/python3 "$HERE/summarize.py" "$HERE"
