@@ -1,0 +1,59 @@
+# quicksand: every target installs what is missing (scripts/install-deps.sh), then wraps CMake.
+PY      := /usr/bin/python3
+BUILD   ?= build
+JOBS    ?= $(shell nproc)
+HISTORY ?= reports/history.sqlite
+BIN     := $(BUILD)/bin/quicksand
+SCHEMES ?= default
+
+.PHONY: all deps build test run paper validate validate-quick bench report tradeoff clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh core
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+# Unit and integration tests (ctest), the report scripts' tests (pytest) and the validation
+# cases against stored reference data (no YADE/OpenFOAM run).
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	$(PY) -m pytest -q reports/tests
+	$(MAKE) --no-print-directory validate-quick
+
+# The main job: the paper's scene at a resolution that runs in minutes on 2 cores.
+run: build
+	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200
+	@$(PY) validation/print_result.py out/paper-200/result.json
+
+# The paper's resolution: 16 lattice nodes per d_min.
+paper: build
+	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200-16 --set lattice.nodes_per_d_min=16
+	@$(PY) validation/print_result.py out/paper-200-16/result.json
+
+validate: build
+	@scripts/install-deps.sh validate
+	$(PY) reference_cases/regenerate.py
+	$(PY) validation/run.py --mode full --bin $(BIN) --schemes $(SCHEMES)
+	$(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY)
+
+validate-quick: build
+	$(PY) validation/run.py --mode quick --bin $(BIN)
+
+bench: build
+	@scripts/install-deps.sh bench
+	bash bench/run.sh $(BUILD)
+
+tradeoff: build
+	$(PY) validation/tradeoff.py --bin $(BIN)
+
+report:
+	$(PY) reports/make_report.py --runs out --validation validation/out --out reports/out --history $(HISTORY)
+
+clean:
+	rm -rf $(BUILD) out validation/out reports/out
