@@ -35,5 +35,13 @@ cores="$(nproc 2>/dev/null || echo 1)"
 [ "$np" -gt "$cores" ] && mpiflags+=(--oversubscribe)
 
 echo "palabos run: mpirun -np $np $exe --csv $csv --n $n --steps $steps --warmup $warmup --force $force" >&2
-mpirun "${mpiflags[@]}" -np "$np" "$exe" --csv "$csv" --n "$n" --steps "$steps" --warmup "$warmup" --force "$force" \
+json="$(mpirun "${mpiflags[@]}" -np "$np" "$exe" --csv "$csv" --n "$n" --steps "$steps" --warmup "$warmup" --force "$force")" \
     || die "plb_bench failed (exit $?)"
+json="$(printf '%s\n' "$json" | grep '^{"code":"palabos"' | tail -n 1)"
+[ -n "$json" ] || die "plb_bench printed no JSON line"
+printf '%s\n' "$json"
+# The bench machine is shared: warn when a rank did not get its core.
+share="$(printf '%s\n' "$json" | sed -n 's/.*"cpu_share_min":\([0-9.]*\).*/\1/p')"
+if [ -n "$share" ] && awk "BEGIN{exit !($share < 0.9)}"; then
+    echo "palabos run: WARNING: cpu_share_min=$share < 0.9: another process competed for the cores; this timing is unreliable" >&2
+fi
