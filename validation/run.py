@@ -1,0 +1,507 @@
+#!/usr/bin/python3
+"""Run the validation cases: every validation/<case>/case.toml that declares the mode.
+
+    /usr/bin/python3 validation/run.py --mode quick|full [--bin build/bin/quicksand]
+                                       [--schemes default|all] [--case REGEX] [--out validation/out]
+                                       [--list]
+
+Writes OUT/summary.json (docs/results.md), OUT/convergence.csv and OUT/orders.csv (sweep cases),
+one folder per case with its runs; prints progress lines, then a table. Exit status 1 if any case
+fails, 2 on a bad case file or command line. Cases run one after the other (the machine has 2
+cores; the solver's OpenMP threads use them). See validation/README.md for the case format.
+"""
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+import metrics  # noqa: E402
+
+
+class CaseError(Exception):
+    """A case file that cannot be used (a harness error, not a failed validation)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# small helpers
+
+def toml_literal(v):
+    """A Python value as a TOML value for `--set key=value`."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, list):
+        return "[" + ", ".join(toml_literal(x) for x in v) + "]"
+    raise CaseError(f"cannot pass {v!r} to --set")
+
+
+def set_args(overrides):
+    out = []
+    for k, v in overrides.items():
+        out += ["--set", f"{k}={toml_literal(v)}"]
+    return out
+
+
+def resolve(case_dir, p):
+    """Paths in a case.toml: './x' is in the case folder, anything else is from the repo root
+    (so '../shared/reference/...' is the shared reference folder beside the repo)."""
+    p = str(p)
+    if p.startswith("./"):
+        return (case_dir / p[2:]).resolve()
+    q = Path(p)
+    return q if q.is_absolute() else (ROOT / q).resolve()
+
+
+def dig(obj, path):
+    """obj['a']['b'][0] for path 'a.b.0'."""
+    for part in str(path).split("."):
+        if isinstance(obj, list):
+            obj = obj[int(part)]
+        elif isinstance(obj, dict) and part in obj:
+            obj = obj[part]
+        else:
+            raise KeyError(path)
+    return obj
+
+
+def non_finite(obj, where=""):
+    """Paths of non-finite numbers anywhere in a parsed JSON (the contract forbids them)."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return [where or "."]
+    if isinstance(obj, dict):
+        return [p for k, v in obj.items() for p in non_finite(v, f"{where}.{k}" if where else k)]
+    if isinstance(obj, list):
+        return [p for i, v in enumerate(obj) for p in non_finite(v, f"{where}.{i}")]
+    return []
+
+
+def observed_order(ns, errs):
+    """Least-squares slope p of log|e| = c - p log N; None with fewer than two usable points."""
+    pts = [(math.log(n), math.log(abs(e))) for n, e in zip(ns, errs) if n > 0 and e and math.isfinite(e)]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    return -sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def parse_schemes(text):
+    """`quicksand schemes` -> {kind: {name: order text}} (the first line of each entry)."""
+    out = {}
+    for line in text.splitlines():
+        m = re.match(r"^(\w+)\s+(\w+)\s+order\s+(.*)$", line)
+        if m:
+            out.setdefault(m.group(1), {})[m.group(2)] = m.group(3).strip()
+    return out
+
+
+def first_number(text):
+    m = re.search(r"[-+]?\d+(\.\d+)?", text or "")
+    return float(m.group(0)) if m else None
+
+
+def log(msg):
+    print(msg, flush=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# the solver
+
+class Solver:
+    def __init__(self, binary):
+        self.bin = str(binary)
+
+    def schemes(self):
+        p = subprocess.run([self.bin, "schemes"], capture_output=True, text=True, timeout=60)
+        if p.returncode != 0:
+            raise CaseError(f"{self.bin} schemes: exit status {p.returncode}: {p.stderr.strip()}")
+        return parse_schemes(p.stdout)
+
+    def run(self, scene, out_dir, overrides, timeout):
+        """Runs a scene; returns (exit status, stderr, wall time s). out_dir is emptied first so a
+        stale result.json can never be read as this run's."""
+        if out_dir.exists():
+            shutil.rmtree(out_dir)
+        out_dir.mkdir(parents=True)
+        cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet"] + set_args(overrides)
+        (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
+        t0 = time.monotonic()
+        try:
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+            rc, err = p.returncode, p.stderr
+        except subprocess.TimeoutExpired as e:
+            rc, err = "timeout", (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
+            err += f"\n(harness: killed after {timeout} s)"
+        wall = time.monotonic() - t0
+        (out_dir / "stderr.txt").write_text(err)
+        return rc, err, wall
+
+
+# ---------------------------------------------------------------------------------------------
+# one case
+
+class Case:
+    def __init__(self, path):
+        self.dir = path.parent
+        self.name = self.dir.name
+        try:
+            self.cfg = tomllib.loads(path.read_text())
+        except tomllib.TOMLDecodeError as e:
+            raise CaseError(f"{path}: {e}")
+        self.kind = self.cfg.get("kind", "metric")
+        if self.kind not in ("metric", "expect_error"):
+            raise CaseError(f"{path}: kind = {self.kind!r} (metric | expect_error)")
+        self.order = self.cfg.get("order", 50)
+
+    def mode_cfg(self, mode):
+        return self.cfg.get(mode)
+
+    def scene(self):
+        return resolve(self.dir, self.cfg.get("scene", "./scene.toml"))
+
+
+def evaluate_metric(case, result, run_dir):
+    m = case.cfg.get("metric", {})
+    if "key" in m:
+        return float(dig(result, m["key"])), m["key"]
+    if "function" in m:
+        f = getattr(metrics, m["function"], None)
+        if f is None:
+            raise CaseError(f"{case.name}: metrics.{m['function']} does not exist")
+        return float(f(result, run_dir, m.get("args", {}))), m.get("name", m["function"])
+    raise CaseError(f"{case.name}: [metric] needs key or function")
+
+
+def reference_value(case, result, run_dir, solver, mode, overrides, timeout, rundir_ref):
+    """(reference, source, extra wall time)."""
+    ref = case.cfg.get("reference", {})
+    src = ref.get("source", "")
+    if "value" in ref:
+        return float(ref["value"]), src, 0.0
+    if "file" in ref:
+        p = resolve(case.dir, ref["file"])
+        if not p.exists():
+            raise CaseError(f"{case.name}: reference file {p} not found")
+        if p.suffix == ".csv":
+            with open(p, newline="") as f:
+                rows = list(csv.DictReader(f))
+            match = ref.get("match", {})
+            hit = [r for r in rows if all(math.isclose(float(r[k]), float(v), rel_tol=1e-9) for k, v in match.items())]
+            if len(hit) != 1:
+                raise CaseError(f"{case.name}: {p.name}: {len(hit)} rows match {match}")
+            return float(hit[0][ref["column"]]), src or f"{p.name} ({ref['column']} at {match})", 0.0
+        data = json.loads(p.read_text())
+        return float(dig(data, ref["key"])), src or f"{p.relative_to(ROOT) if ROOT in p.parents else p}: {ref['key']}", 0.0
+    if "function" in ref:
+        f = getattr(metrics, ref["function"], None)
+        if f is None:
+            raise CaseError(f"{case.name}: metrics.{ref['function']} does not exist")
+        v, s = f(result, run_dir, ref.get("args", {}))
+        return float(v), src or s, 0.0
+    if "run" in ref:  # the same metric from a second run of the solver (e.g. another offset)
+        o = dict(overrides)
+        o.update(ref["run"])
+        rc, err, wall = solver.run(case.scene(), rundir_ref, o, timeout)
+        if rc != 0:
+            raise RuntimeError(f"reference run exit status {rc}: {err.strip().splitlines()[-1] if err.strip() else ''}")
+        r2 = json.loads((rundir_ref / "result.json").read_text())
+        bad = non_finite(r2)
+        if bad:
+            raise RuntimeError(f"reference run result.json has non-finite {bad[:3]}")
+        if r2.get("converged") is False:
+            raise RuntimeError("reference run did not converge")
+        v, _ = evaluate_metric(case, r2, rundir_ref)
+        return v, src or f"same scene with {ref['run']}", wall
+    raise CaseError(f"{case.name}: [reference] needs value, file, function or run")
+
+
+def error_of(case, value, reference):
+    kind = case.cfg.get("error", "relative")
+    if kind == "absolute":
+        return value - reference
+    if kind == "relative":
+        if reference == 0:
+            raise CaseError(f"{case.name}: relative error against a zero reference; use error = \"absolute\"")
+        return (value - reference) / abs(reference)
+    raise CaseError(f"{case.name}: error = {kind!r} (relative | absolute)")
+
+
+def one_run(case, solver, mode, overrides, out_dir, timeout):
+    """Runs the case's scene once and evaluates metric, reference, error.
+    Returns dict(value, reference, source, error, wall, note)."""
+    rc, err, wall = solver.run(case.scene(), out_dir, overrides, timeout)
+    res = {"value": None, "reference": None, "source": case.cfg.get("reference", {}).get("source", ""),
+           "error": None, "wall": wall, "note": "", "valid": False}
+    if rc != 0:
+        last = err.strip().splitlines()[-1] if err.strip() else ""
+        res["note"] = f"solver exit status {rc}: {last}"
+        return res
+    rp = out_dir / "result.json"
+    if not rp.exists():
+        res["note"] = "solver exited 0 but wrote no result.json"
+        return res
+    result = json.loads(rp.read_text())
+    bad = non_finite(result)
+    if bad:
+        res["note"] = f"result.json holds non-finite values at {bad[:3]}"
+        return res
+    try:
+        value, _ = evaluate_metric(case, result, out_dir)
+        ref, src, w2 = reference_value(case, result, out_dir, solver, mode, overrides, timeout, out_dir / "reference_run")
+    except KeyError as e:
+        res["note"] = f"missing key {e} in result.json or reference"
+        return res
+    except RuntimeError as e:
+        res["note"] = str(e)
+        return res
+    res.update(value=value, reference=ref, source=src, error=error_of(case, value, ref), wall=wall + w2, valid=True)
+    if result.get("converged") is False:  # a state still moving is not a measurement
+        res["note"] = f"not converged after {result.get('steps')} steps (residual {result.get('residual')})"
+        res["valid"] = False
+    return res
+
+
+def row(case_name, metric, r, tol, why, passed=None):
+    ok = passed if passed is not None else (r.get("valid", True) and r["error"] is not None and abs(r["error"]) <= tol)
+    return {"case": case_name, "metric": metric, "value": r["value"], "reference": r["reference"], "error": r["error"],
+            "tolerance": tol, "pass": bool(ok), "wall_time_s": round(r["wall"], 3),
+            "reference_source": r["source"], "why": why + (f" [{r['note']}]" if r["note"] else "")}
+
+
+def metric_name(case):
+    m = case.cfg.get("metric", {})
+    return m.get("name", m.get("key", m.get("function", "?")))
+
+
+def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_rows, order_rows):
+    """Returns summary rows for a metric case (plain, or a sweep over one --set key)."""
+    timeout = mc.get("timeout_s", case.cfg.get("timeout_s", 900))
+    base = dict(case.cfg.get("set", {}))
+    base.update(mc.get("set", {}))
+    sweep = mc.get("sweep")
+    rows = []
+    if not sweep:
+        log(f"    run {case.name} ({mode})")
+        r = one_run(case, solver, mode, base, out / case.name, timeout)
+        log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
+        return [row(case.name, metric_name(case), r, mc["tolerance"], mc["why"])]
+
+    # A sweep: the default scheme is the case's own; --schemes all adds every registered solid
+    # boundary (those the case does not tune run with the case's settings and are not gated).
+    own = base.get("lattice.solid_boundary") or scene_value(case.scene(), "lattice.solid_boundary") or "halfway_bounce_back"
+    names = [own]
+    if schemes_opt == "all" and case.cfg.get("cross_schemes", True):
+        names += [s for s in registry.get("solid_boundary", {}) if s != own]
+    per_scheme = mc.get("schemes", {})
+    for s in names:
+        sc = per_scheme.get(s, {})
+        o = dict(base)
+        o["lattice.solid_boundary"] = s
+        o.update(sc.get("set", {}))
+        values = sc.get("values", sweep["values"])
+        key = sweep["key"]
+        pts = []
+        for v in values:
+            o2 = dict(o)
+            o2[key] = v
+            is_main = (s == own and v == values[-1])
+            d = out / case.name if is_main else out / case.name / "sweep" / f"{s}-{v}"
+            log(f"    run {case.name} ({mode}) {s} {key}={v}")
+            r = one_run(case, solver, mode, o2, d, timeout)
+            log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
+            pts.append((v, r))
+            conv_rows.append([case.name, s, v, r["value"], r["reference"], r["error"]])
+        p = observed_order([v for v, _ in pts], [r["error"] if r["error"] is not None else float("nan") for _, r in pts])
+        claim_text = registry.get("solid_boundary", {}).get(s, "")
+        claimed = sc.get("claimed_order", mc.get("claimed_order", first_number(claim_text)))
+        order_rows.append([s, case.name, p, claimed, sc.get("claim", mc.get("claim", claim_text))])
+        log(f"      observed order {fmt(p)} ({s}; claimed {fmt(claimed)})")
+        gated = s == own or "tolerance" in sc
+        if not gated:
+            continue
+        tol = sc.get("tolerance", mc.get("tolerance"))
+        why = sc.get("why", mc.get("why", ""))
+        label = case.name if s == own else f"{case.name}@{s}"
+        finest = dict(pts[-1][1])
+        finest["wall"] = sum(r["wall"] for _, r in pts)
+        rows.append(row(label, metric_name(case), finest, tol, why))
+        og = sc.get("order", mc.get("order"))
+        if og:  # a gate on the observed order itself
+            rr = {"value": p, "reference": og["expected"], "source": og.get("source", claim_text), "wall": 0.0,
+                  "error": (p - og["expected"]) if p is not None else None, "note": "",
+                  "valid": all(r["valid"] for _, r in pts)}
+            rows.append(row(label + ".order", "observed_order", rr, og["tolerance"], og["why"]))
+    return rows
+
+
+def scene_value(scene, key):
+    try:
+        return dig(tomllib.loads(Path(scene).read_text()), key)
+    except (OSError, KeyError, tomllib.TOMLDecodeError, IndexError, ValueError):
+        return None
+
+
+def run_error_case(case, solver, mode, mc, out):
+    """kind = expect_error: each [[check]] runs a bad scene and must exit with the given status,
+    print a stderr matching the regex on one line, and write no result.json."""
+    rows = []
+    checks = case.cfg.get("check", [])
+    if not checks:
+        raise CaseError(f"{case.name}: expect_error needs [[check]] entries")
+    for chk in checks:
+        scene = resolve(case.dir, chk.get("scene", case.cfg.get("scene", "./scene.toml")))
+        d = out / case.name / chk["name"]
+        rc, err, wall = solver.run(scene, d, chk.get("set", {}), chk.get("timeout_s", 60))
+        want = chk.get("exit_status", 2)
+        lines = [l for l in err.splitlines() if l.strip()]
+        problems = []
+        if rc != want:
+            problems.append(f"exit status {rc}, expected {want}")
+        if not re.search(chk["stderr"], err):
+            problems.append(f"stderr {err.strip()!r} does not match /{chk['stderr']}/")
+        if chk.get("one_line", True) and len(lines) != 1:
+            problems.append(f"{len(lines)} stderr lines, expected 1")
+        if (d / "result.json").exists():
+            problems.append("a result.json was written")
+        if re.search(r"\bnan\b|\binf\b", err, re.I):
+            problems.append("stderr mentions NaN/Inf")
+        r = {"value": rc if isinstance(rc, int) else -1, "reference": want, "source": "docs: bad input exits 2 with one line naming the key",
+             "error": 0 if not problems else 1, "wall": wall, "note": "; ".join(problems)}
+        rows.append(row(f"{case.name}.{chk['name']}", "exit_status", r, 0, chk.get("why", mc.get("why", "")),
+                        passed=not problems))
+        log(f"    {chk['name']}: exit {rc} {'ok' if not problems else 'FAIL: ' + r['note']}")
+    return rows
+
+
+def fmt(v):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v)
+
+
+# ---------------------------------------------------------------------------------------------
+
+def discover():
+    cases = []
+    for p in sorted(HERE.glob("*/case.toml")):
+        if p.parent.name == "out":
+            continue
+        cases.append(Case(p))
+    return sorted(cases, key=lambda c: (c.order, c.name))
+
+
+def git_commit():
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
+                              timeout=30).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def print_table(rows):
+    head = ["case", "metric", "value", "reference", "error", "tolerance", "pass"]
+    body = [[r["case"], r["metric"], fmt(r["value"]), fmt(r["reference"]), fmt(r["error"]), fmt(r["tolerance"]),
+             "pass" if r["pass"] else "FAIL"] for r in rows]
+    w = [max(len(str(x)) for x in col) for col in zip(head, *body)]
+    for line in [head] + body:
+        print("  ".join(str(x).ljust(n) for x, n in zip(line, w)))
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(header)
+        for r in rows:
+            wr.writerow(["" if x is None else (f"{x:.10g}" if isinstance(x, float) else x) for x in r])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mode", choices=["quick", "full"], required=True)
+    ap.add_argument("--bin", default="build/bin/quicksand")
+    ap.add_argument("--schemes", choices=["default", "all"], default="default")
+    ap.add_argument("--case", help="only cases whose name matches this regex")
+    ap.add_argument("--out", default=str(HERE / "out"))
+    ap.add_argument("--list", action="store_true", help="list the cases of the mode and exit")
+    a = ap.parse_args(argv)
+
+    try:
+        cases = [c for c in discover() if c.mode_cfg(a.mode) is not None]
+    except CaseError as e:
+        print(f"validation: {e}", file=sys.stderr)
+        return 2
+    if a.case:
+        cases = [c for c in cases if re.search(a.case, c.name)]
+    if a.list:
+        for c in cases:
+            print(f"{c.name:<28} {c.kind:<13} {c.cfg.get('description', '')}")
+        return 0
+    binary = Path(a.bin) if Path(a.bin).is_absolute() else (Path.cwd() / a.bin)
+    if not binary.exists():
+        print(f"validation: solver {binary} not found (build it first)", file=sys.stderr)
+        return 2
+    solver = Solver(binary.resolve())
+    out = Path(a.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        registry = solver.schemes()
+    except (CaseError, OSError, subprocess.SubprocessError) as e:
+        print(f"validation: {e}", file=sys.stderr)
+        return 2
+
+    t_all = time.monotonic()
+    rows, conv_rows, order_rows = [], [], []
+    log(f"validation ({a.mode}, schemes {a.schemes}): {len(cases)} cases, solver {binary}")
+    for k, c in enumerate(cases, 1):
+        t0 = time.monotonic()
+        log(f"[{k}/{len(cases)}] {c.name}: {c.cfg.get('description', '')}")
+        mc = c.mode_cfg(a.mode)
+        try:
+            if c.kind == "expect_error":
+                new = run_error_case(c, solver, a.mode, mc, out)
+            else:
+                new = run_metric_case(c, solver, a.mode, mc, out, a.schemes, registry, conv_rows, order_rows)
+        except CaseError as e:
+            print(f"validation: {e}", file=sys.stderr)
+            return 2
+        rows += new
+        log(f"  {c.name}: {sum(r['pass'] for r in new)}/{len(new)} pass, {time.monotonic() - t0:.1f} s "
+            f"(total {time.monotonic() - t_all:.0f} s)")
+
+    summary = {"commit": git_commit(), "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+               "machine": socket.gethostname(), "mode": a.mode, "cases": rows}
+    (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False) + "\n")
+    if conv_rows:
+        write_csv(out / "convergence.csv", ["case", "scheme", "nodes_per_diameter", "value", "reference", "error"], conv_rows)
+    if order_rows:
+        write_csv(out / "orders.csv", ["scheme", "case", "observed_order", "claimed_order", "claim"], order_rows)
+    print()
+    print_table(rows)
+    n_fail = sum(not r["pass"] for r in rows)
+    print(f"\n{len(rows) - n_fail}/{len(rows)} pass, {time.monotonic() - t_all:.0f} s; wrote {out / 'summary.json'}")
+    return 1 if n_fail else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
