@@ -382,7 +382,7 @@ def run_error_case(case, solver, mode, mc, out):
             problems.append(f"{len(lines)} stderr lines, expected 1")
         if (d / "result.json").exists():
             problems.append("a result.json was written")
-        if re.search(r"\bnan\b|\binf\b", err, re.I):
+        if not chk.get("input_is_nan") and re.search(r"\bnan\b|\binf\b", err, re.I):
             problems.append("stderr mentions NaN/Inf")
         r = {"value": rc if isinstance(rc, int) else -1, "reference": want, "source": "docs: bad input exits 2 with one line naming the key",
              "error": 0 if not problems else 1, "wall": wall, "note": "; ".join(problems)}
