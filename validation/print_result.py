@@ -93,8 +93,8 @@ def main(argv):
         return 1
     kind = r.get("kind")
     body = {"quick_condition": lines_quick, "flow": lines_flow, "packing": lines_packing}.get(kind)
-    print(f"{fmt(r.get('name'))} ({fmt(kind)}), quicksand {fmt(r.get('version'))}, "
-          f"wall time {fmt(r.get('wall_time_s'), '.1f')} s")
+    wall = f", wall time {r['wall_time_s']:.1f} s" if isinstance(r.get("wall_time_s"), (int, float)) else ""
+    print(f"{fmt(r.get('name'))} ({fmt(kind)}), quicksand {fmt(r.get('version'))}{wall}")
     rows = body(r) if body else [("(unknown kind: no summary)", "")]
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
