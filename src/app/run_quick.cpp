@@ -1,8 +1,202 @@
+// kind = "quick_condition": the paper's pipeline (coupling/quick_condition.hpp) with its files:
+// result.json, forces.csv, stress.csv, spheres.csv.
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+
 #include "app/drivers.hpp"
+#include "app/result_common.hpp"
 #include "core/error.hpp"
+#include "coupling/quick_condition.hpp"
+#include "dem/placement.hpp"
+#include "dem/psd.hpp"
+#include "io/json_out.hpp"
+#include "io/spheres_csv.hpp"
+#include "lbm/schemes.hpp"
+#include "scene/quick_scene.hpp"
 
 namespace qs::app {
-void run_quick(const scene::Reader& scene, const RunOptions&) {
-  scene.fail("kind", "'quick_condition' scenes are not built yet in this version");
+
+void run_quick(const scene::Reader& reader, const RunOptions& opt) {
+  Stopwatch total;
+  const scene::SchemeNames names{lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
+                                 lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
+  const auto sc = scene::read_quick_scene(reader, names);
+  reader.finish();
+  Progress progress(opt.quiet);
+  std::vector<coupling::Stage> pre;
+
+  // ---- the packing
+  Stopwatch sw;
+  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction};
+  dem::SimulationOptions so;
+  so.time_step_fraction = sc.contact.time_step_fraction;
+  so.gravity = sc.gravity.g;
+  const dem::RelaxCriteria crit{sc.relax.unbalanced_force_ratio, sc.relax.kinetic_ratio, sc.relax.max_steps,
+                                sc.relax.check_every};
+  dem::Grains grains;
+  if (sc.grains_file) {
+    const auto rows = io::read_spheres_csv(*sc.grains_file);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto& r = rows[k];
+      if (r.z - r.d / 2 < -1e-9 * r.d)
+        throw InputError(fmt::format("{}:{}: grain below the floor z = 0 (z = {:g} m, d = {:g} m)",
+                                     sc.grains_file->string(), k + 2, r.z, r.d));
+      if (r.d > sc.box.lx || r.d > sc.box.ly)
+        reader.fail("box.lx", fmt::format("the box is narrower than grain {} (d = {:g} m)", k, r.d));
+      grains.add(Vec3(r.x, r.y, std::max(r.z, r.d / 2)), r.d, sc.grains.density);
+    }
+    progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, rows.size(), sc.grains_file->string());
+  } else {
+    const dem::BetaGrading grading{sc.grains.d_min, sc.grains.d_max, sc.grains.beta_a, sc.grains.beta_b};
+    const auto d = dem::sample_diameters(grading, std::size_t(sc.grains.count), sc.grains.seed);
+    dem::ContactLaw dep = law;
+    dep.friction = sc.contact.deposition_friction;
+    dem::Simulation sim(dem::place_on_grid(d, sc.grains.density, sc.box.lx, sc.box.ly, sc.grains.seed),
+                        dem::Box{sc.box.lx, sc.box.ly}, dep, so);
+    progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
+                  sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
+    auto report = [&](long long steps, const dem::Equilibrium& e) {
+      progress.tick("  deposition step {:>9}  unbalanced {:.2e}  kinetic {:.2e}", steps, e.unbalanced_force_ratio,
+                    e.kinetic_ratio);
+    };
+    auto r = sim.relax(crit, report);
+    if (sc.contact.friction != sc.contact.deposition_friction) {
+      sim.set_friction(sc.contact.friction);
+      const auto r2 = sim.relax(crit, report);
+      r.steps += r2.steps;
+      r.converged = r2.converged;
+    }
+    if (!r.converged) Progress::warn("deposition did not reach equilibrium in relax.max_steps = {}", sc.relax.max_steps);
+    progress.line("  deposited in {} steps ({:.1f} s)", r.steps, sw.seconds());
+    const auto pos = sim.wrapped_positions();
+    for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], sim.grains().d[k], sc.grains.density);
+  }
+  pre.push_back({"deposition", sw.seconds(), peak_memory_mib()});
+
+  // ---- the pipeline
+  coupling::QuickSpec q;
+  q.grains = std::move(grains);
+  q.box = {sc.box.lx, sc.box.ly};
+  q.law = law;
+  q.dem_options = so;
+  q.relax = crit;
+  q.rho_s = sc.grains.density;
+  q.rho_w = sc.fluid.density;
+  q.nu = sc.fluid.kinematic_viscosity;
+  q.g = sc.gravity.g;
+  q.slices = sc.slices.count;
+  q.nodes_per_d_min = sc.nodes_per_d_min;
+  q.buffer_nodes = sc.buffer_nodes;
+  q.schemes = {sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary, sc.lattice.precision};
+  q.params.tau = sc.lattice.tau;
+  q.params.magic = sc.lattice.magic;
+  q.params.bulk_tau = sc.lattice.bulk_tau;
+  q.steady.max_steps = sc.flow.max_steps;
+  q.steady.tolerance = sc.flow.tolerance;
+  q.steady.check_every = sc.flow.check_every;
+  q.i_max = sc.i_max;
+  q.i_steps = sc.i_steps;
+  q.i_ref = sc.i_ref;
+  q.linearity_factors = sc.linearity;
+  q.recompute_forces = sc.recompute_forces;
+  q.motion_threshold = sc.motion_threshold;
+  q.window_steps = sc.window_steps;
+  q.bulk_fraction = sc.bulk_fraction;
+  q.ramp_relax_steps = sc.ramp_relax_steps;
+  q.bisection_steps = sc.bisection_steps;
+  if (sc.grains.density <= sc.fluid.density)
+    reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
+  const auto R = coupling::run_quick_condition(std::move(q), progress);
+
+  // ---- files
+  std::filesystem::create_directories(opt.out_dir);
+  {
+    std::vector<io::SphereRow> rows;
+    for (std::size_t k = 0; k < R.positions.size(); ++k)
+      rows.push_back({R.positions[k][0], R.positions[k][1], R.positions[k][2], R.diameters[k]});
+    io::write_spheres_csv(opt.out_dir / "spheres.csv", rows);
+    std::ofstream f(opt.out_dir / "forces.csv");
+    f << "id,d,x,y,z,fx,fy,fz,fz_over_weight\n";
+    for (std::size_t k = 0; k < R.positions.size(); ++k) {
+      const auto& F = R.reference.force[k];
+      f << fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", k, R.diameters[k],
+                       R.positions[k][0], R.positions[k][1], R.positions[k][2], F[0], F[1], F[2],
+                       F[2] / R.submerged_weight[k]);
+    }
+    std::ofstream s(opt.out_dir / "stress.csv");
+    s << "i,slice,z_min,z_max,sigma_zz,sigma_zz_normalized,weight_above,moving\n";
+    for (const auto& p : R.ramp)
+      for (std::size_t k = 0; k < p.stress.size(); ++k)
+        s << fmt::format("{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.i, k, p.stress[k].z_min,
+                         p.stress[k].z_max, p.stress[k].sigma_zz, p.stress[k].sigma_zz / R.sigma_bottom_0,
+                         p.stress[k].weight_above, p.moving ? 1 : 0);
+  }
+  io::Json j = result_header("quick_condition", sc.name, opt);
+  j["critical_gradient"] = R.i_c_intersection;
+  j["critical_gradient_spread"] = R.i_c_intersection_spread;
+  j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;
+  j["critical_gradient_zero_crossing_spread"] = R.i_c_zero_crossing_spread;
+  j["critical_gradient_motion"] = R.i_c_motion;
+  j["critical_gradient_motion_bracket"] = {R.i_c_motion_bracket_lo, R.i_c_motion_bracket_hi};
+  j["critical_gradient_analytic"] = R.i_c_analytic;
+  j["first_grain_motion_gradient"] = R.i_first_grain_motion;
+  j["critical_gradient_analytic_geometric"] = R.i_c_analytic_geometric;
+  j["critical_gradient_force_balance"] = R.i_c_force_balance;
+  j["relative_difference"] = (R.i_c_intersection - R.i_c_analytic) / R.i_c_analytic;
+  j["relative_difference_geometric"] = (R.i_c_intersection - R.i_c_analytic_geometric) / R.i_c_analytic_geometric;
+  j["porosity_lattice"] = R.porosity_lattice;
+  j["porosity_geometric"] = R.porosity_geometric;
+  j["sample_length"] = R.sample_length;
+  j["sample_area"] = R.area;
+  j["grains"] = R.positions.size();
+  j["reference_gradient"] = R.i_ref;
+  j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
+  j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
+  io::Json lin = io::Json::array();
+  for (const auto& c : R.linearity)
+    lin.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio}, {"max_grain_deviation_over_weight", c.max_grain_deviation},
+                   {"reynolds", c.reynolds}, {"lbm_steps", c.steps}});
+  j["linearity_checks"] = lin;
+  const auto& ref = R.reference;
+  double W = 0;
+  for (double w : R.submerged_weight) W += w;
+  j["reference_flow"] = {{"gradient_pa_per_m", ref.gradient}, {"pressure_drop", ref.pressure_drop},
+                         {"total_force", {ref.total[0], ref.total[1], ref.total[2]}},
+                         {"force_balance_error", std::abs(ref.total[2] - ref.pressure_drop * R.area) / (ref.pressure_drop * R.area)},
+                         {"superficial_velocity", ref.superficial_velocity}, {"permeability",
+                          ref.superficial_velocity * sc.fluid.density * sc.fluid.kinematic_viscosity / ref.gradient},
+                         {"lbm_steps", ref.steps}, {"converged", ref.converged}, {"mach", ref.u_max_lu * std::sqrt(3.0)},
+                         {"rho_range", {ref.rho_min, ref.rho_max}}};
+  j["submerged_weight_total"] = W;
+  j["sigma_zz_bottom_at_rest"] = R.sigma_bottom_0;
+  io::Json fits = io::Json::array();
+  for (const auto& f : R.fits)
+    fits.push_back({{"slice", f.slice}, {"z_min", f.z_min}, {"z_max", f.z_max}, {"slope", f.slope},
+                    {"intercept", f.intercept}, {"zero_crossing", f.zero_crossing}, {"points_used", f.points_used},
+                    {"used", f.used}});
+  j["slice_fits"] = fits;
+  io::Json ramp = io::Json::array();
+  for (const auto& p : R.ramp)
+    ramp.push_back({{"i", p.i}, {"moving", p.moving}, {"lifted_fraction", p.lifted_fraction}, {"converged", p.converged}, {"max_displacement", p.max_displacement},
+                    {"dem_steps", p.dem_steps}, {"hydrodynamic_force_z", p.total_force_z}});
+  j["ramp"] = ramp;
+  j["lattice"] = {{"collision", sc.lattice.collision}, {"tau", sc.lattice.tau}, {"magic", sc.lattice.magic},
+                  {"solid_boundary", sc.lattice.solid_boundary}, {"pressure_boundary", sc.lattice.pressure_boundary},
+                  {"precision", sc.lattice.precision}, {"nodes_per_d_min", sc.nodes_per_d_min}};
+  j["units"] = units_json(R.units);
+  io::Json st = io::Json::array();
+  for (const auto& s : pre) st.push_back({{"name", s.name}, {"wall_time_s", s.wall_time_s}, {"peak_memory_mib", s.peak_memory_mib}});
+  for (const auto& s : R.stages)
+    st.push_back({{"name", s.name}, {"wall_time_s", s.wall_time_s}, {"peak_memory_mib", s.peak_memory_mib}});
+  j["stages"] = st;
+  j["wall_time_s"] = total.seconds();
+  io::write_json(opt.out_dir / "result.json", j);
+  progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
+                "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f})",
+                R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,
+                R.porosity_lattice, R.i_c_analytic_geometric, R.porosity_geometric);
+  progress.line("  wrote {}", (opt.out_dir / "result.json").string());
 }
+
 }  // namespace qs::app

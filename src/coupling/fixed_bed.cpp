@@ -48,6 +48,11 @@ FixedBed::FixedBed(FixedBedSpec spec)
     throw InputError(e.what());
   }
   for (const auto& s : spec_.spheres) centres_lu_.push_back(geometry::to_lattice(s.centre, g));
+  volume_lu_.assign(spec_.spheres.size(), 0.0);
+  for (int32_t id : solid_)
+    if (id >= 0) volume_lu_[std::size_t(id)] += 1.0;
+  solver_->set_body_force_layers(spec_.slab_lo, spec_.slab_hi);
+  solver_->set_pressure_densities(1.0, 1.0);
 }
 
 double FixedBed::lattice_porosity(double z0, double z1) const {
@@ -65,36 +70,38 @@ double FixedBed::lattice_porosity(double z0, double z1) const {
   return all ? double(fluid) / double(all) : 1.0;
 }
 
-FixedBedSolution FixedBed::solve(double dp, Progress& progress) {
+FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   Stopwatch sw;
   const auto& g = spec_.grid;
   FixedBedSolution s;
-  s.pressure_drop = dp;
-  s.pressure_drop_lu = units_.pressure_to_lu(dp);
-  s.gradient_length = (g.nz - 1) * g.dx;
-  const double drho = 3.0 * s.pressure_drop_lu;
-  const double r0 = 1 + drho / 2, r1 = 1 - drho / 2;
-  solver_->set_pressure_densities(r0, r1);
-  if (solver_->steps_done() == 0) solver_->initialize(r0, r1, {0, 0, 0});
+  s.gradient = gradient;
+  s.gradient_lu = units_.force_density_to_lu(gradient);
+  s.sample_length = (spec_.slab_hi - spec_.slab_lo) * g.dx;
+  s.pressure_drop = gradient * s.sample_length;
+  solver_->set_body_force({0, 0, s.gradient_lu});
   const long start = solver_->steps_done();
   auto rep = lbm::run_to_steady(*solver_, spec_.steady, [&](long step, double res, const lbm::Health& h) {
-    progress.tick("  lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
+    progress.tick("    lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
   });
   s.steps = rep.steps - start;
   s.converged = rep.converged;
   s.residual = rep.residual;
   const auto f = solver_->object_forces(centres_lu_);
+  const double fu = units_.force_to_si(1.0), tu = units_.torque_to_si(1.0);
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) {
     Vec3 F(f[i].force[0], f[i].force[1], f[i].force[2]);
-    Vec3 T(f[i].torque[0], f[i].torque[1], f[i].torque[2]);
-    s.force.push_back(units_.force_to_si(1.0) * F);
-    s.torque.push_back(units_.torque_to_si(1.0) * T);
+    F[2] += s.gradient_lu * volume_lu_[i];  // the mean-gradient part the lattice pressure lacks
+    s.force.push_back(fu * F);
+    s.torque.push_back(tu * Vec3(f[i].torque[0], f[i].torque[1], f[i].torque[2]));
     s.total += s.force.back();
   }
   const auto m = solver_->moments();
   s.superficial_velocity = units_.velocity_to_si(m.velocity_sum[2] / double(topo_->cells()));
   s.interstitial_velocity = units_.velocity_to_si(m.velocity_sum[2] / double(topo_->size()));
-  s.u_max_lu = solver_->health().u_max;
+  const auto h = solver_->health();
+  s.u_max_lu = h.u_max;
+  s.rho_min = h.rho_min;
+  s.rho_max = h.rho_max;
   s.wall_time_s = sw.seconds();
   return s;
 }

@@ -1,8 +1,17 @@
 #pragma once
-// Steady flow through fixed spheres: builds the lattice once, solves at any driving pressure
-// drop, returns per-sphere forces in SI. Used by flow scenes of type packing and by the
-// quick-condition ramp.
+// Steady seepage through fixed spheres: builds the lattice once, solves at any hydraulic
+// gradient, returns per-sphere forces in SI. Used by the quick-condition ramp.
+//
+// The drive is a mean pressure gradient G confined to the sample slab [k_lo, k_hi) of node
+// layers, applied as a body force on the fluid there; the two z faces are Zou-He at equal
+// density. In the continuum this is exactly pressure-driven flow with dp = G dL across the
+// sample and uniform pressure in the fluid layers outside it (p_total = p_lattice - G phi(z),
+// phi = z clamped to the slab), but the lattice density stays uniform however long the sample,
+// so the Mach number is set by the pore velocity alone. The force on grain i of the
+// pressure-driven problem is then F_me,i + G V_i (V_i its lattice volume): the momentum exchange
+// sees only the lattice pressure.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -22,6 +31,7 @@ lbm::DomainSpec sphere_domain(const std::vector<geometry::Sphere>& spheres, cons
 struct FixedBedSpec {
   std::vector<geometry::Sphere> spheres;  // SI
   geometry::Grid grid;                    // periodic x, y; z bounded by two Zou-He faces
+  int slab_lo = 0, slab_hi = 0;           // node layers of the sample, where G acts
   lbm::SchemeChoice schemes;
   lbm::CollisionParams params;            // tau etc. (lattice)
   double rho = 1000, nu = 1e-6;           // fluid, SI
@@ -29,15 +39,17 @@ struct FixedBedSpec {
 };
 
 struct FixedBedSolution {
-  double pressure_drop = 0;       // Pa between the two face node planes
-  double pressure_drop_lu = 0;
-  double gradient_length = 0;     // m, (nz - 1) dx: distance between the face planes
-  std::vector<Vec3> force;        // N per sphere (fluid on sphere), momentum exchange
+  double gradient = 0;            // Pa/m, the mean pressure gradient in the slab
+  double gradient_lu = 0;
+  double sample_length = 0;       // m, slab thickness (k_hi - k_lo) dx
+  double pressure_drop = 0;       // Pa across the sample, G * sample_length
+  std::vector<Vec3> force;        // N per sphere: momentum exchange + G V_i (see above)
   std::vector<Vec3> torque;       // N m per sphere
   Vec3 total = Vec3::Zero();      // N, sum over spheres
   double superficial_velocity = 0;  // m/s, flux / area
   double interstitial_velocity = 0; // m/s, mean u_z over fluid nodes
   double u_max_lu = 0;
+  double rho_min = 1, rho_max = 1;  // lattice density range (compressibility check)
   long steps = 0;
   bool converged = false;
   double residual = 0;
@@ -52,8 +64,9 @@ class FixedBed {
   const FixedBedSpec& spec() const { return spec_; }
   // Fluid fraction of the lattice between two heights (cells whose node lies inside).
   double lattice_porosity(double z0, double z1) const;
-  // Solves from the current state (a warm start when called again) at pressure drop dp (Pa).
-  FixedBedSolution solve(double dp, Progress& progress);
+  // Solves from the current state (a warm start when called again) at gradient G (Pa/m).
+  FixedBedSolution solve(double gradient, Progress& progress);
+  double grain_volume_lattice(std::size_t i) const { return volume_lu_[i] * std::pow(spec_.grid.dx, 3); }
   std::size_t memory_bytes() const { return solver_->memory_bytes(); }
 
  private:
@@ -63,6 +76,7 @@ class FixedBed {
   std::unique_ptr<lbm::Topology> topo_;
   std::unique_ptr<lbm::FlowSolver> solver_;
   std::vector<std::array<double, 3>> centres_lu_;
+  std::vector<double> volume_lu_;  // solid cells per sphere
 };
 
 }  // namespace qs::coupling

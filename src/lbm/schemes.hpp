@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "lbm/boundary/bouzidi.hpp"
 #include "lbm/boundary/halfway_bounce_back.hpp"
 #include "lbm/boundary/zou_he.hpp"
 #include "lbm/collision/bgk.hpp"
@@ -17,7 +18,7 @@ template <class... T>
 struct TypeList {};
 
 using Collisions = TypeList<collision::Bgk, collision::Trt>;
-using SolidBoundaries = TypeList<boundary::HalfwayBounceBack>;
+using SolidBoundaries = TypeList<boundary::HalfwayBounceBack, boundary::Bouzidi>;
 using PressureBoundaries = TypeList<boundary::ZouHe>;
 
 template <class... T>

@@ -13,11 +13,16 @@ namespace {
 
 using namespace d3q19;
 
+// Below this many nodes a sweep runs on one thread: the fork/join of a parallel region costs more
+// than it saves, and on a loaded machine a descheduled thread stalls every barrier.
+constexpr std::size_t kParallelMin = 32768;
+
 template <class Real, class Coll, class Solid, class Pres>
 class Solver final : public FlowSolver {
  public:
   Solver(const Topology& t, const SchemeChoice& s, const CollisionParams& p)
-      : topo_(t), schemes_(s), coll_(p), N_(t.size()), a_(std::size_t(Q) * N_), b_(std::size_t(Q) * N_) {
+      : topo_(t), schemes_(s), coll_(p), N_(t.size()), a_(std::size_t(Q) * N_), b_(std::size_t(Q) * N_),
+        mask_(N_, Real(1)) {
     initialize(1.0, 1.0, {0, 0, 0});
   }
 
@@ -33,6 +38,12 @@ class Solver final : public FlowSolver {
   long steps_done() const override { return steps_; }
   void set_body_force(const std::array<double, 3>& f) override {
     for (int a = 0; a < 3; ++a) F_[a] = Real(f[a]);
+  }
+  void set_body_force_layers(int k_lo, int k_hi) override {
+    for (std::size_t n = 0; n < N_; ++n) {
+      const int k = topo_.coord(n)[2];
+      mask_[n] = (k >= k_lo && k < k_hi) ? Real(1) : Real(0);
+    }
   }
   void set_pressure_densities(double r0, double r1) override {
     rho_face_[0] = Real(r0);
@@ -52,7 +63,7 @@ class Solver final : public FlowSolver {
 
   Moments moments() const override {
     double m = 0, jx = 0, jy = 0, jz = 0, vx = 0, vy = 0, vz = 0;
-#pragma omp parallel for schedule(static) reduction(+ : m, jx, jy, jz, vx, vy, vz)
+#pragma omp parallel for schedule(static) reduction(+ : m, jx, jy, jz, vx, vy, vz) if (N_ > kParallelMin)
     for (std::size_t n = 0; n < N_; ++n) {
       double rho, j[3];
       node_moments(n, rho, j);
@@ -70,7 +81,7 @@ class Solver final : public FlowSolver {
   void fields(std::vector<double>& rho, std::vector<double>& u) const override {
     rho.resize(N_);
     u.resize(3 * N_);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (N_ > kParallelMin)
     for (std::size_t n = 0; n < N_; ++n) {
       double r, j[3];
       node_moments(n, r, j);
@@ -87,7 +98,10 @@ class Solver final : public FlowSolver {
       const int o = opp[l.q];  // the direction pointing into the solid
       const double fin = double(Solid::template incoming<Real>(b_ready(), N_, topo_.nbr(), std::size_t(l.node), l.q, l));
       const double fout = double(a_[std::size_t(o) * N_ + std::size_t(l.node)]);
-      const double mag = fout + fin;
+      // Relative to the rest state (rho0 = 1): a grain whose voxels touch another's has an open
+      // lattice surface, and the ambient pressure rho0/3 on it would give a large spurious force
+      // (it cancels between the two grains, not on each).
+      const double mag = fout + fin - 2.0 * w[o];
       ObjectForce& of = out[std::size_t(l.object)];
       const double F[3] = {mag * c[o][0], mag * c[o][1], mag * c[o][2]};
       for (int a = 0; a < 3; ++a) of.force[a] += F[a];
@@ -110,14 +124,16 @@ class Solver final : public FlowSolver {
     Health h;
     double rmin = 1e300, rmax = -1e300, umax = 0;
     std::size_t bad = N_;
-#pragma omp parallel for schedule(static) reduction(min : rmin, bad) reduction(max : rmax, umax)
+#pragma omp parallel for schedule(static) reduction(min : rmin, bad) reduction(max : rmax, umax) if (N_ > kParallelMin)
     for (std::size_t n = 0; n < N_; ++n) {
       double rho, j[3];
       node_moments(n, rho, j);
       const double u2 = (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (rho * rho);
       if (!std::isfinite(rho) || !std::isfinite(u2) || rho < 0.5 || rho > 1.5) bad = std::min(bad, n);
-      rmin = std::min(rmin, rho);
-      rmax = std::max(rmax, rho);
+      if (std::isfinite(rho)) {
+        rmin = std::min(rmin, rho);
+        rmax = std::max(rmax, rho);
+      }
       umax = std::max(umax, std::sqrt(u2));
     }
     h.ok = bad == N_;
@@ -129,7 +145,9 @@ class Solver final : public FlowSolver {
   }
 
   const Topology& topology() const override { return topo_; }
-  std::size_t memory_bytes() const override { return 2 * a_.size() * sizeof(Real) + topo_.memory_bytes(); }
+  std::size_t memory_bytes() const override {
+    return (2 * a_.size() + mask_.size()) * sizeof(Real) + topo_.memory_bytes();
+  }
   const SchemeChoice& schemes() const override { return schemes_; }
 
  private:
@@ -147,9 +165,10 @@ class Solver final : public FlowSolver {
       jz += f * c[q][2];
     }
     rho = r;
-    j[0] = jx - 0.5 * double(F_[0]);
-    j[1] = jy - 0.5 * double(F_[1]);
-    j[2] = jz - 0.5 * double(F_[2]);
+    const double m = double(mask_[n]);
+    j[0] = jx - 0.5 * m * double(F_[0]);
+    j[1] = jy - 0.5 * m * double(F_[1]);
+    j[2] = jz - 0.5 * m * double(F_[2]);
   }
 
   template <bool kForce>
@@ -169,10 +188,10 @@ class Solver final : public FlowSolver {
     const int32_t* nb = topo_.nbr();
     const Link* links = topo_.links().data();
     const std::size_t N = N_;
-    const Real F[3] = {F_[0], F_[1], F_[2]};
+    const Real* mask = mask_.data();
     [[maybe_unused]] const Real rho_face = kSide >= 0 ? rho_face_[kSide] : Real(1);
     const Coll coll = coll_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (end - begin > kParallelMin)
     for (std::size_t n = begin; n < end; ++n) {
       Real f[Q];
       for (int q = 0; q < Q; ++q) {
@@ -191,7 +210,12 @@ class Solver final : public FlowSolver {
       }
       const Real inv = Real(1) / rho;
       Real u[3] = {jx * inv, jy * inv, jz * inv};
+      Real F[3] = {0, 0, 0};
       if constexpr (kForce) {
+        const Real m = mask[n];
+        F[0] = m * F_[0];
+        F[1] = m * F_[1];
+        F[2] = m * F_[2];
         u[0] += Real(0.5) * F[0] * inv;
         u[1] += Real(0.5) * F[1] * inv;
         u[2] += Real(0.5) * F[2] * inv;
@@ -206,6 +230,7 @@ class Solver final : public FlowSolver {
   Coll coll_;
   std::size_t N_;
   std::vector<Real> a_, b_;
+  std::vector<Real> mask_;  // 1 where the body force acts, else 0
   Real F_[3] = {0, 0, 0};
   Real rho_face_[2] = {1, 1};
   long steps_ = 0;

@@ -43,6 +43,9 @@ class FlowSolver {
   virtual void step(long n) = 0;
   virtual long steps_done() const = 0;
   virtual void set_body_force(const std::array<double, 3>& f) = 0;  // force density, lattice units
+  // Restrict the body force to the node layers k_lo <= k < k_hi (default: every node). A mean
+  // pressure gradient confined to a sample slab, so that the density stays uniform elsewhere.
+  virtual void set_body_force_layers(int k_lo, int k_hi) = 0;
   virtual void set_pressure_densities(double rho_zmin, double rho_zmax) = 0;
   // Equilibrium at velocity u; density linear in z between the two values (a pressure-driven
   // start close to the steady state).
@@ -50,7 +53,8 @@ class FlowSolver {
   virtual Moments moments() const = 0;
   // Per fluid node: rho and u (3 per node), force-corrected.
   virtual void fields(std::vector<double>& rho, std::vector<double>& u) const = 0;
-  // Momentum-exchange force on every object and wall (n_objects + 6 entries). Torques about
+  // Momentum-exchange force on every object and wall (n_objects + 6 entries), with the rest-state
+  // populations w_q rho0 (rho0 = 1) subtracted so that an ambient pressure exerts no force. Torques about
   // centres[id] (lattice coordinates, node (i,j,k) at (i+1/2, j+1/2, k+1/2)) when given.
   virtual std::vector<ObjectForce> object_forces(const std::vector<std::array<double, 3>>& centres) const = 0;
   virtual Health health() const = 0;

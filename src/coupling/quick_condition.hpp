@@ -1,0 +1,111 @@
+#pragma once
+// The quick condition, end to end (the paper's section 4): a packing at rest, the seepage forces
+// on the fixed grains from the LBM at a reference gradient (checked for proportionality at other
+// gradients), then the DEM under submerged weight plus the scaled forces at each gradient of the
+// ramp, the slice stresses, and the critical gradient from three detectors.
+#include <string>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "core/types.hpp"
+#include "coupling/fixed_bed.hpp"
+#include "dem/simulation.hpp"
+#include "lbm/solver.hpp"
+#include "lbm/steady.hpp"
+
+namespace qs::coupling {
+
+struct QuickSpec {
+  // DEM
+  dem::Grains grains;  // at rest on the floor (deposited, or read from a file)
+  dem::Box box;
+  dem::ContactLaw law;
+  dem::SimulationOptions dem_options;
+  dem::RelaxCriteria relax;           // per gradient
+  double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = 9.81;
+  int slices = 5;
+  // LBM
+  double nodes_per_d_min = 8;
+  int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
+  lbm::SchemeChoice schemes;
+  lbm::CollisionParams params;
+  lbm::SteadyOptions steady;
+  // Ramp
+  double i_max = 1.5;
+  int i_steps = 31;                   // gradients 0, i_max/(n-1), ..., i_max
+  double i_ref = 0;                   // LBM reference gradient; 0: automatic (see below)
+  double reference_density_variation = 2e-3;  // automatic i_ref: 3 G_lu n_slab (the largest
+                                      // lattice density change the drive can build) equals this
+  std::vector<double> linearity_factors{4, 16};  // extra LBM solves at these multiples of i_ref
+  bool recompute_forces = false;
+  double motion_threshold = 0.1;      // displacement that counts as motion, fraction of d_min
+  double bulk_fraction = 0.5;         // the sample moves when this fraction of grains has moved
+  long long ramp_relax_steps = 200000;  // cap of one relaxation on the ramp
+  long long window_steps = 20000;     // averaging window once grains move
+  int bisection_steps = 4;            // refinement of the motion onset between two ramp points
+};
+
+struct SliceFit {
+  int slice = 0;
+  double z_min = 0, z_max = 0;
+  double slope = 0, intercept = 0, zero_crossing = 0;
+  int points_used = 0;
+  bool used = true;  // in the detectors: slices nearly empty at rest (normalized stress < 0.1) are not
+};
+
+struct RampPoint {
+  double i = 0;
+  bool moving = false;       // the bulk moved: more than bulk_fraction of the grains beyond the threshold
+  double lifted_fraction = 0;  // fraction of grains displaced beyond the threshold
+  bool converged = false;    // the relaxation met its criteria
+  double max_displacement = 0;  // m, since i = 0
+  long long dem_steps = 0;
+  std::vector<dem::SliceStress> stress;  // time-averaged when moving
+  double total_force_z = 0;  // N, hydrodynamic, sum over grains
+};
+
+struct LinearityCheck {
+  double i = 0;
+  double total_ratio = 0;        // sum F_z(i) / ((i/i_ref) sum F_z(i_ref))
+  double max_grain_deviation = 0;  // max |F_z,k(i) - (i/i_ref) F_z,k(i_ref)| / W'_k over grains
+  double reynolds = 0;
+  long steps = 0;
+};
+
+struct Stage {
+  std::string name;
+  double wall_time_s = 0;
+  double peak_memory_mib = 0;
+};
+
+struct QuickResult {
+  // sample
+  std::vector<Vec3> positions;  // at i = 0, wrapped
+  std::vector<double> diameters, submerged_weight;
+  double sample_length = 0, area = 0;
+  double porosity_lattice = 0, porosity_geometric = 0;
+  // flow
+  Units units = Units::from_dx_tau(1, 1, 1, 1);
+  FixedBedSolution reference;
+  double i_ref = 0;
+  double reynolds_at_analytic = 0;  // Re = U d_mean / nu at the classical i_c, scaled from the reference
+  std::vector<LinearityCheck> linearity;
+  double linearity_deviation_total = 0, linearity_deviation_per_grain = 0;
+  // ramp
+  std::vector<RampPoint> ramp;
+  double sigma_bottom_0 = 0;  // Pa, bottom slice at i = 0 (normalization)
+  std::vector<SliceFit> fits;
+  double i_c_intersection = 0, i_c_intersection_spread = 0, i_c_zero_crossing = 0, i_c_zero_crossing_spread = 0;
+  double i_c_motion = 0, i_c_motion_bracket_lo = 0, i_c_motion_bracket_hi = 0;
+  double i_first_grain_motion = -1;  // first ramp gradient at which any grain moved (surface grains)
+  double i_c_analytic = 0, i_c_analytic_geometric = 0, i_c_force_balance = 0;
+  std::vector<Stage> stages;
+};
+
+QuickResult run_quick_condition(QuickSpec spec, Progress& progress);
+
+// Least-squares intersection of lines y = a_k + b_k x: the (x, y) minimizing
+// sum_k (a_k + b_k x - y)^2. Returns false when the slopes are all equal.
+bool line_intersection(const std::vector<double>& a, const std::vector<double>& b, double& x, double& y);
+
+}  // namespace qs::coupling
