@@ -330,11 +330,14 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
             log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
             pts.append((v, r))
             conv_rows.append([case.name, s, v, r["value"], r["reference"], r["error"]])
-        p = observed_order([v for v, _ in pts], [r["error"] if r["error"] is not None else float("nan") for _, r in pts])
+        errs = [r["error"] if r["error"] is not None else float("nan") for _, r in pts]
+        p = observed_order([v for v, _ in pts], errs)
+        # The least-squares slope hides a plateau or a sign change; the finest pair shows it.
+        p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
         claim_text = registry.get("solid_boundary", {}).get(s, "")
         claimed = sc.get("claimed_order", mc.get("claimed_order", first_number(claim_text)))
-        order_rows.append([s, case.name, p, claimed, sc.get("claim", mc.get("claim", claim_text))])
-        log(f"      observed order {fmt(p)} ({s}; claimed {fmt(claimed)})")
+        order_rows.append([s, case.name, p, claimed, sc.get("claim", mc.get("claim", claim_text)), p2])
+        log(f"      observed order {fmt(p)}, finest pair {fmt(p2)} ({s}; claimed {fmt(claimed)})")
         gated = s == own or "tolerance" in sc
         if not gated:
             continue
@@ -495,9 +498,14 @@ def main(argv=None):
     if conv_rows:
         write_csv(out / "convergence.csv", ["case", "scheme", "nodes_per_diameter", "value", "reference", "error"], conv_rows)
     if order_rows:
-        write_csv(out / "orders.csv", ["scheme", "case", "observed_order", "claimed_order", "claim"], order_rows)
+        write_csv(out / "orders.csv", ["scheme", "case", "observed_order", "claimed_order", "claim",
+                                            "finest_pair_order"], order_rows)
     print()
     print_table(rows)
+    if order_rows:
+        print("\nobserved orders (sweep cases): scheme, case, least squares, finest pair, claimed")
+        for o in order_rows:
+            print(f"  {o[0]:<20} {o[1]:<24} {fmt(o[2]):>8} {fmt(o[5]):>8} {fmt(o[3]):>6}")
     n_fail = sum(not r["pass"] for r in rows)
     print(f"\n{len(rows) - n_fail}/{len(rows)} pass, {time.monotonic() - t_all:.0f} s; wrote {out / 'summary.json'}")
     return 1 if n_fail else 0
