@@ -138,10 +138,14 @@ class Solver:
 
     def run(self, scene, out_dir, overrides, timeout):
         """Runs a scene; returns (exit status, stderr, wall time s). out_dir is emptied first so a
-        stale result.json can never be read as this run's."""
+        stale result.json can never be read as this run's (a sweep's sweep/ folder is kept: the
+        finest point lives in the folder above the others)."""
         if out_dir.exists():
-            shutil.rmtree(out_dir)
-        out_dir.mkdir(parents=True)
+            for p in out_dir.iterdir():
+                if p.name == "sweep":
+                    continue
+                shutil.rmtree(p) if p.is_dir() else p.unlink()
+        out_dir.mkdir(parents=True, exist_ok=True)
         cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet"] + set_args(overrides)
         (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
         t0 = time.monotonic()
@@ -312,6 +316,8 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
     if schemes_opt == "all" and case.cfg.get("cross_schemes", True):
         names += [s for s in registry.get("solid_boundary", {}) if s != own]
     per_scheme = mc.get("schemes", {})
+    if (out / case.name).exists():
+        shutil.rmtree(out / case.name)
     for s in names:
         sc = per_scheme.get(s, {})
         o = dict(base)
