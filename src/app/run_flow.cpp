@@ -92,9 +92,10 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
       reader.fail("geometry.box", fmt::format("ly = {:g} m is not a whole number of lattice spacings dx = lx/nx = {:g} m", b[1], grid.dx));
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = rows[i];
-      if (r.x < 0 || r.x > b[0] || r.y < 0 || r.y > b[1] || r.z - r.d / 2 < 0 || r.z + r.d / 2 > b[2])
+      const bool z_out = !pressure_driven ? (r.z < 0 || r.z > b[2]) : (r.z - r.d / 2 < 0 || r.z + r.d / 2 > b[2]);
+      if (r.x < 0 || r.x > b[0] || r.y < 0 || r.y > b[1] || z_out)
         throw InputError(fmt::format("{}:{}: sphere at ({:g}, {:g}, {:g}) m, d = {:g} m lies outside the box "
-                                     "[0, {:g}] x [0, {:g}] x [0, {:g}] (geometry.box; z is not periodic)",
+                                     "[0, {:g}] x [0, {:g}] x [0, {:g}] (geometry.box; with a pressure drop z is not periodic)",
                                      geo.file.string(), i + 2, r.x, r.y, r.z, r.d, b[0], b[1], b[2]));
       spheres.push_back({Vec3(r.x, r.y, r.z), r.d / 2});
     }

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""Integration test of the quick-condition pipeline on a small sample (issue 4).
+
+Runs `quicksand run scenes/quick/small-30.toml` and checks the physics the pipeline must honour:
+  1. at i = 0 each slice's sigma_zz equals the submerged weight of the grains above it per unit
+     area (static equilibrium with periodic sides: no wall friction), within 2 %;
+  2. each used slice's stress falls linearly with i over the static points (R^2 > 0.999: the
+     forces are scaled linearly and the contacts stay elastic);
+  3. the seepage force total equals i gamma_w dL A (LBM momentum balance) within 1 %, and equals
+     the submerged weight at the classical i_c (geometric porosity) within 1 %;
+  4. the slice stresses reach zero near the classical i_c, and the three detectors agree.
+Exit status 0 when every check passes; prints one line per check.
+"""
+import csv
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+root = Path(__file__).resolve().parents[2]
+binary = sys.argv[1] if len(sys.argv) > 1 else str(root / "build/bin/quicksand")
+# Tolerances (relative), each with its reason:
+HYDROSTATIC = 0.02   # DEM equilibrium tolerance (unbalanced force ratio 1e-3) on slice averages
+LINEAR_R2 = 0.999    # linear elastic response to linearly scaled forces
+FORCE_BALANCE = 0.01  # steady-state momentum balance of the LBM (measured 1.2e-3)
+ZERO_CROSSING = 0.03  # issue 4: each slice reaches zero within 3 % of the classical i_c
+DETECTORS = 0.05      # issue 4: the three detectors agree within 5 %
+
+failures = 0
+
+
+def check(name, ok, detail):
+    global failures
+    failures += not ok
+    print(f"{'PASS' if ok else 'FAIL'} {name}: {detail}")
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    out = Path(tmp) / "q"
+    r = subprocess.run([binary, "run", str(root / "scenes/quick/small-30.toml"), "--out", str(out), "--quiet"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        print(r.stderr)
+        sys.exit(1)
+    j = json.loads((out / "result.json").read_text())
+    rows = list(csv.DictReader(open(out / "stress.csv")))
+
+rest = [row for row in rows if float(row["i"]) == 0.0]
+for row in rest:
+    s, w = float(row["sigma_zz"]), float(row["weight_above"])
+    if w > 0.1 * float(rest[0]["weight_above"]):
+        check(f"hydrostatic slice {row['slice']}", abs(s / w - 1) < HYDROSTATIC, f"sigma_zz/weight_above = {s / w:.5f}")
+
+fits = {f["slice"]: f for f in j["slice_fits"]}
+for k, f in fits.items():
+    if not f["used"]:
+        continue
+    pts = [(float(r["i"]), float(r["sigma_zz_normalized"])) for r in rows if int(r["slice"]) == k and r["moving"] == "0"]
+    xs, ys = zip(*pts)
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    sxy = sum((x - mx) * (y - my) for x, y in pts)
+    syy = sum((y - my) ** 2 for y in ys)
+    r2 = sxy * sxy / (sxx * syy)
+    check(f"linear slice {k}", r2 > LINEAR_R2, f"R^2 = {r2:.6f} over {len(pts)} static points")
+    ic = j["critical_gradient_analytic_geometric"]
+    check(f"zero crossing slice {k}", abs(f["zero_crossing"] / ic - 1) < ZERO_CROSSING,
+          f"{f['zero_crossing']:.4f} vs classical {ic:.4f}")
+
+ref = j["reference_flow"]
+check("force balance", ref["force_balance_error"] < FORCE_BALANCE, f"|sum Fz - dp A|/(dp A) = {ref['force_balance_error']:.2e}")
+fb, ic = j["critical_gradient_force_balance"], j["critical_gradient_analytic_geometric"]
+check("force = weight at classical i_c", abs(fb / ic - 1) < FORCE_BALANCE, f"{fb:.4f} vs {ic:.4f}")
+dets = [j["critical_gradient"], j["critical_gradient_zero_crossing"], j["critical_gradient_motion"]]
+spread = (max(dets) - min(dets)) / ic
+check("detectors agree", spread < DETECTORS, "intersection {:.4f}, zero crossing {:.4f}, motion {:.4f}".format(*dets))
+sys.exit(1 if failures else 0)
