@@ -84,6 +84,8 @@ def status(case):
         return "missing", digest
     if prov.get("input_hash") != digest:
         return "stale", digest
+    if prov.get("complete") is False:   # written by hand for a run cut short: never a cache hit
+        return "incomplete", digest
     if outputs(case) is None:
         return "outputs missing", digest
     return "cached", digest

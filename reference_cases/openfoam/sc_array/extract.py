@@ -40,7 +40,7 @@ for line in (work / "runs.csv").read_text().split():
     prev = u_hist.get(it_last - 100)
     du = abs(U - prev / V_CELL) / U if prev else None
     cm = (d / "log.checkMesh").read_text()
-    v_fluid = float(re.search(r"Total volume = ([-+0-9.eE]+)", cm).group(1))
+    v_fluid = float(re.search(r"Total volume = ([-+0-9.eE]+?)\.?\s", cm).group(1))
     ncells = int(re.search(r"cells:\s+(\d+)", cm).group(1))
     K = F_BODY * V_CELL / (6 * math.pi * NU * r * U)
     cases.append({

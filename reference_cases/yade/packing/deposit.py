@@ -128,7 +128,12 @@ for k in range(N):
 grain_mass = np.array([O.bodies[i].state.mass for i in ids])
 assert np.allclose(grain_mass, mass, rtol=1e-12)
 
-state = {"converged": False, "unbalanced": None, "vrms": None}
+state = {"converged": False, "stop": None, "unbalanced": None, "vrms": None, "balanced_since": None,
+         "drift": None}
+# Second way out: the forces balanced far below UNB_TOL (DRIFT_UNB) for DRIFT_STEPS while v_rms stays
+# above VRMS_TOL. Seen with seed 2: unbalanced 5e-10, v_rms frozen at 5.7e-5 sqrt(g d_min) for
+# 600 000 steps (a grain moving steadily under balanced forces). The run then stops and says so.
+DRIFT_UNB, DRIFT_STEPS = 1.0e-6, 200000
 
 
 def contact_forces():
@@ -161,8 +166,24 @@ def check():
         print("iter %d t %.4f s unbalanced %.3e vrms %.3e zmax %.3e" % (
             O.iter, O.time, unb, vrms, max(O.bodies[i].state.pos[2] for i in ids) - Z0), flush=True)
     if unb < UNB_TOL and vrms < VRMS_TOL:
-        state["converged"] = True
+        state["converged"], state["stop"] = True, "unbalanced force and v_rms"
         O.pause()
+        return
+    if unb < DRIFT_UNB:
+        if state["balanced_since"] is None:
+            state["balanced_since"] = O.iter
+        elif O.iter - state["balanced_since"] >= DRIFT_STEPS:
+            k = int(np.argmax(np.sum(v * v, 1)))
+            b = O.bodies[ids[k]]
+            state["converged"], state["stop"] = True, "forces balanced (< %g) for %d steps, v_rms above tolerance" % (
+                DRIFT_UNB, DRIFT_STEPS)
+            state["drift"] = {"grain": k, "d": 2 * b.shape.radius, "z": b.state.pos[2] - Z0,
+                              "velocity": list(b.state.vel), "angular_velocity": list(b.state.angVel),
+                              "contacts": len([i for i in O.interactions.withBody(ids[k]) if i.isReal])}
+            print("DRIFT", state["drift"], flush=True)
+            O.pause()
+    else:
+        state["balanced_since"] = None
 
 
 O.engines = [
@@ -223,9 +244,11 @@ xg = (vol_frac - D_MIN) / (D_MAX - D_MIN)
 beta_cdf = xg ** 2 * (3 - 2 * xg)  # regularised incomplete beta I_x(2, 2)
 res.update({
     "seed": SEED, "friction": MU, "steps": int(O.iter), "converged": state["converged"],
+    "stopped_by": state["stop"], "drifting_grain": state["drift"],
     "unbalanced_force_ratio": state["unbalanced"], "kinetic_ratio": state["vrms"],
     "stop_rule": "every %d steps: mean_i |sum contact forces + m_i g| / mean contact force < %g and "
-                 "v_rms / sqrt(g d_min) < %g" % (CHECK, UNB_TOL, VRMS_TOL),
+                 "v_rms / sqrt(g d_min) < %g; or unbalanced < %g for %d steps" % (
+                     CHECK, UNB_TOL, VRMS_TOL, DRIFT_UNB, DRIFT_STEPS),
     "dt": DT, "simulated_time": float(O.time), "cloud_height": h_cloud,
     "wall_time_s": time.time() - T_START, "deposition_wall_time_s": t_dep,
     "grading": {"d_min_sample": float(diam.min()), "d_max_sample": float(diam.max()),
