@@ -78,6 +78,9 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   s.gradient_lu = units_.force_density_to_lu(gradient);
   s.sample_length = (spec_.slab_hi - spec_.slab_lo) * g.dx;
   s.pressure_drop = gradient * s.sample_length;
+  // Warm start: Stokes flow is linear in the drive, so the last solution scaled is nearly steady.
+  if (last_gradient_ != 0 && gradient != 0) solver_->scale_deviation(gradient / last_gradient_);
+  last_gradient_ = gradient;
   solver_->set_body_force({0, 0, s.gradient_lu});
   const long start = solver_->steps_done();
   auto rep = lbm::run_to_steady(*solver_, spec_.steady, [&](long step, double res, const lbm::Health& h) {

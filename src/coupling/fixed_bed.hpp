@@ -77,6 +77,7 @@ class FixedBed {
   std::unique_ptr<lbm::FlowSolver> solver_;
   std::vector<std::array<double, 3>> centres_lu_;
   std::vector<double> volume_lu_;  // solid cells per sphere
+  double last_gradient_ = 0;       // Pa/m of the state the solver holds
 };
 
 }  // namespace qs::coupling

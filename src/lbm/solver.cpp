@@ -61,6 +61,14 @@ class Solver final : public FlowSolver {
     steps_ = 0;
   }
 
+  void scale_deviation(double sc) override {
+    for (int q = 0; q < Q; ++q)
+      for (std::size_t n = 0; n < N_; ++n) {
+        Real& f = a_[std::size_t(q) * N_ + n];
+        f = Real(w[q]) + Real(sc) * (f - Real(w[q]));
+      }
+  }
+
   Moments moments() const override {
     double m = 0, jx = 0, jy = 0, jz = 0, vx = 0, vy = 0, vz = 0;
 #pragma omp parallel for schedule(static) reduction(+ : m, jx, jy, jz, vx, vy, vz) if (N_ > kParallelMin)

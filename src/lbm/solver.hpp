@@ -50,6 +50,9 @@ class FlowSolver {
   // Equilibrium at velocity u; density linear in z between the two values (a pressure-driven
   // start close to the steady state).
   virtual void initialize(double rho_zmin, double rho_zmax, const std::array<double, 3>& u) = 0;
+  // f <- w rho0 + s (f - w rho0): the steady Stokes state of a drive s times larger, to first
+  // order in u (a warm start when only the drive's magnitude changes).
+  virtual void scale_deviation(double s) = 0;
   virtual Moments moments() const = 0;
   // Per fluid node: rho and u (3 per node), force-corrected.
   virtual void fields(std::vector<double>& rho, std::vector<double>& u) const = 0;
