@@ -45,17 +45,3 @@ def slip_flow_rate_error(result, run_dir, args):
     H = result["geometry"]["nodes"]
     lam = wall_lambda(result)
     return (8 * lam - 1) / H ** 2, f"halfway bounce-back slip formula (8 Lambda - 1)/H^2, Lambda = {lam:g}, H = {H}"
-
-
-def abs_force_balance(result, run_dir, args):
-    """|sum of F_z on all solids - driving force| / driving force (result.force_balance_error,
-    recomputed from total_force and driving_force so that the two are checked against each other)."""
-    return abs(result["total_force"][2] - result["driving_force"]) / result["driving_force"]
-
-
-def packing_force_sum(result, run_dir, args):
-    """Sum of F_z over forces.csv (grains only) over the driving force dp A: the same balance as
-    force_balance_error, from the per-grain file a report would read."""
-    with open(Path(run_dir) / "forces.csv", newline="") as f:
-        fz = sum(float(r["fz"]) for r in csv.DictReader(f))
-    return fz / result["driving_force"]
