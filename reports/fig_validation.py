@@ -71,29 +71,49 @@ def convergence(validation_dir, out_dir):
     except load.MissingInput as e:
         sec.notes.append(f"convergence plot skipped: {e}")
         return sec
-    fig, ax = style.figure()
+    # One panel per case, one colour and marker per scheme, with first- and second-order guides:
+    # a single crowded panel repeated colours across cases and hid points under its legend.
+    plt = style.matplotlib.pyplot
+    cases = sorted(set(c["case"]))
+    schemes = sorted(set(c["scheme"]))
+    ncol = min(3, len(cases))
+    nrow = int(np.ceil(len(cases) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.4 * nrow), squeeze=False)
     rows = []
-    keys = sorted(set(zip(c["case"], c["scheme"])))
-    for k, (case, scheme) in enumerate(keys):
-        m = (c["case"] == case) & (c["scheme"] == scheme)
-        n, e = c["nodes_per_diameter"][m], np.abs(c["error"][m])
-        o = np.argsort(n)
-        n, e = n[o], e[o]
-        fit = analysis.observed_order(n, e)
-        lab = f"{case} / {scheme}" + (f": order {fit[0]:.2f}" if fit else "")
-        ax.loglog(n, e, "o", color=style.color(k), label=lab)
-        if fit:
-            nn = np.geomspace(n.min(), n.max(), 20)
-            ax.loglog(nn, np.exp(fit[1]) * nn ** -fit[0], "-", color=style.color(k), lw=1)
-        rows.append([case, scheme, int(m.sum()), f"{n.min():g}–{n.max():g}", fit[0] if fit else None])
-    ticks = np.unique(c["nodes_per_diameter"])
-    if len(ticks) <= 10:
-        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
-        ax.xaxis.set_minor_formatter(style.matplotlib.ticker.NullFormatter())
-    ax.set_xlabel("resolution: lattice nodes per sphere diameter or channel width (–)")
-    ax.set_ylabel("|relative error| (–)")
-    ax.set_title("Grid convergence; lines: least-squares power law")
-    ax.legend(loc="lower left")
+    markers = "osD^v"
+    for a, case in enumerate(cases):
+        ax = axes[a // ncol][a % ncol]
+        alln = []
+        for k, scheme in enumerate(schemes):
+            m = (c["case"] == case) & (c["scheme"] == scheme)
+            if not m.any():
+                continue
+            n, e = c["nodes_per_diameter"][m], np.abs(c["error"][m])
+            o = np.argsort(n)
+            n, e = n[o], e[o]
+            alln.extend(n)
+            fit = analysis.observed_order(n, e)
+            lab = scheme + (f" (p = {fit[0]:.2f})" if fit else "")
+            ax.loglog(n, e, markers[k % len(markers)] + "-", color=style.color(k), label=lab, lw=1)
+            rows.append([case, scheme, int(m.sum()), f"{n.min():g}–{n.max():g}", fit[0] if fit else None])
+        if alln:
+            n0, n1 = min(alln), max(alln)
+            nn = np.geomspace(n0, n1, 10)
+            e0 = ax.get_ylim()[1] / 2
+            ax.loglog(nn, e0 * (nn / n0) ** -1, ":", color="0.5", lw=1, label="order 1")
+            ax.loglog(nn, e0 * (nn / n0) ** -2, "--", color="0.5", lw=1, label="order 2")
+            ticks = np.unique(alln)
+            if len(ticks) <= 8:
+                ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+                ax.xaxis.set_minor_formatter(style.matplotlib.ticker.NullFormatter())
+        ax.set_title(case, fontsize=10)
+        ax.set_xlabel("nodes per diameter (or channel width)")
+        ax.set_ylabel("|relative error| (–)")
+        ax.legend(fontsize=7, loc="best")
+    for a in range(len(cases), nrow * ncol):
+        axes[a // ncol][a % ncol].set_visible(False)
+    fig.suptitle("Grid convergence against the reference (p: least-squares observed order)")
+    fig.tight_layout()
     sec.figures.append((style.save(fig, Path(out_dir) / "validation_convergence.png"),
                         "observed order p from a least-squares fit of log|error| = c - p log N."))
     sec.tables.append(("Observed orders", ["case", "scheme", "points", "nodes per diameter", "observed order"], rows))
