@@ -9,6 +9,7 @@
 #include "lbm/boundary/halfway_bounce_back.hpp"
 #include "lbm/boundary/zou_he.hpp"
 #include "lbm/collision/bgk.hpp"
+#include "lbm/collision/mrt.hpp"
 #include "lbm/collision/trt.hpp"
 #include "lbm/scheme_info.hpp"
 
@@ -17,7 +18,7 @@ namespace qs::lbm {
 template <class... T>
 struct TypeList {};
 
-using Collisions = TypeList<collision::Bgk, collision::Trt>;
+using Collisions = TypeList<collision::Bgk, collision::Trt, collision::Mrt>;
 using SolidBoundaries = TypeList<boundary::HalfwayBounceBack, boundary::Bouzidi>;
 using PressureBoundaries = TypeList<boundary::ZouHe>;
 
