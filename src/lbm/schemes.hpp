@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "lbm/boundary/regularized.hpp"
 #include "lbm/boundary/bouzidi.hpp"
 #include "lbm/boundary/halfway_bounce_back.hpp"
 #include "lbm/boundary/zou_he.hpp"
@@ -20,7 +21,7 @@ struct TypeList {};
 
 using Collisions = TypeList<collision::Bgk, collision::Trt, collision::Mrt>;
 using SolidBoundaries = TypeList<boundary::HalfwayBounceBack, boundary::Bouzidi>;
-using PressureBoundaries = TypeList<boundary::ZouHe>;
+using PressureBoundaries = TypeList<boundary::ZouHe, boundary::Regularized>;
 
 template <class... T>
 std::vector<SchemeInfo> infos(TypeList<T...>) {
