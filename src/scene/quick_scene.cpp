@@ -32,7 +32,9 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   if (r.has("gradient.linearity")) s.linearity = r.numbers("gradient.linearity", "x reference", Range::positive());
   s.recompute_forces = r.boolean("gradient.recompute_forces", s.recompute_forces);
   s.flow.max_steps = r.integer("flow.max_steps", 100000, Range::closed(1, 1e12));
-  s.flow.tolerance = r.number("flow.tolerance", 1e-6, "", Range::positive());
+  // 1e-5 per window leaves ~1e-4 of the force to come (the window is ~0.1 of the slowest decay time):
+  // far below the 1 % gates, and a third fewer steps than 1e-6.
+  s.flow.tolerance = r.number("flow.tolerance", 1e-5, "", Range::positive());
   s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9));
   s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000)));
   s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive());
