@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "core/progress.hpp"
 
 namespace qs::app {
@@ -39,6 +42,13 @@ void warn_if_underresolved(const std::string& scene, double n, const std::string
       "{}: the smallest grain has {:.1f} nodes per diameter (fewer than 6): measured sc-array drag errors are {}, so "
       "expect errors above 7% and a staircase surface that can close pore throats; raise {}",
       scene, n, measured, key);
+}
+
+void refuse_zero_drive(const std::string& scene, double drive_si, const std::string& key) {
+  if (drive_si == 0.0)
+    throw InputError(fmt::format("{}: {} = 0: with no drive the fluid stays at rest and permeability and drag are 0/0; "
+                                 "give {} > 0",
+                                 scene, key, key));
 }
 
 }  // namespace qs::app

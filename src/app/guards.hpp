@@ -33,4 +33,8 @@ double warn_if_high_mach(const std::string& scene, const MachGuardInput& in);
 void warn_if_underresolved(const std::string& scene, double nodes_per_d_min, const std::string& solid_boundary,
                            const std::string& key);
 
+// Throws InputError (exit 2) for a zero drive: every flow result (permeability, drag K) is a ratio
+// to the drive and would be 0/0. key: "drive.pressure_drop" or "drive.body_force".
+void refuse_zero_drive(const std::string& scene, double drive_si, const std::string& key);
+
 }  // namespace qs::app
