@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "app/drivers.hpp"
+#include "app/guards.hpp"
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -134,6 +135,14 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
     G_lu = units.force_density_to_lu(*sc.drive.body_force);
     dp_lu = G_lu * Lz_lu;
   }
+  refuse_zero_drive(sc.name, pressure_driven ? *sc.drive.pressure_drop : *sc.drive.body_force,
+                    pressure_driven ? "drive.pressure_drop" : "drive.body_force");
+  warn_if_high_mach(sc.name, {std::abs(G_lu), units.nu_lu(), char_length / grid.dx, double(topo.size()) / double(topo.cells()),
+                              geo.type == "channel" || geo.type == "duct"});
+  if (geo.type == "sphere_array")
+    warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "geometry.nodes_per_diameter");
+  else if (geo.type == "packing")
+    warn_if_underresolved(sc.name, geo.nodes_per_d_min, sc.lattice.solid_boundary, "geometry.nodes_per_d_min");
   if (fz == lbm::Face::pressure) {
     const double drho = 3 * dp_lu;
     solver->set_pressure_densities(1 + drho / 2, 1 - drho / 2);

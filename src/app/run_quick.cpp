@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "app/drivers.hpp"
+#include "app/guards.hpp"
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "coupling/quick_condition.hpp"
@@ -87,6 +88,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.g = sc.gravity.g;
   q.slices = sc.slices.count;
   q.nodes_per_d_min = sc.nodes_per_d_min;
+  warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   q.buffer_nodes = sc.buffer_nodes;
   q.schemes = {sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary, sc.lattice.precision};
   q.params.tau = sc.lattice.tau;
