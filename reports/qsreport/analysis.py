@@ -64,9 +64,13 @@ def fit_slices(stress, slice_fits=None):
         if fallback:
             n = default_points_used(y)
         a, b = fit_line(i[:n], y[:n])
+        # `used: false` (the solver's rule: a slice nearly empty at rest) keeps it out of the
+        # intersection, as in the solver; its line is still drawn.
+        used = bool(given[k].get("used", True)) if k in given else True
         fits.append({"slice": k, "z_min": z0, "z_max": z1, "intercept": a, "slope": b,
-                     "points_used": n, "fallback": fallback, "i": i, "y": y})
-    return fits, intersection([f["intercept"] for f in fits], [f["slope"] for f in fits])
+                     "points_used": n, "fallback": fallback, "i": i, "y": y, "used": used})
+    inc = [f for f in fits if f["used"]]
+    return fits, intersection([f["intercept"] for f in inc], [f["slope"] for f in inc])
 
 
 # ---- Fig. 4b: grading curve ---------------------------------------------------------------
