@@ -45,3 +45,301 @@ def slip_flow_rate_error(result, run_dir, args):
     H = result["geometry"]["nodes"]
     lam = wall_lambda(result)
     return (8 * lam - 1) / H ** 2, f"halfway bounce-back slip formula (8 Lambda - 1)/H^2, Lambda = {lam:g}, H = {H}"
+
+
+# ---------------------------------------------------------------------------------------------
+# Cross-checks against the stored YADE / OpenFOAM references and the classical closures (issue 5).
+# Several checks share one (expensive) solver run, so a case may gate a group of them: the metric
+# is then max_k |e_k| / tol_k (pass <= 1) and each check's value, reference, error, tolerance and
+# reason is written to checks.json in the run folder (and printed to stderr).
+
+import json
+import sys
+
+_ROOT = Path(__file__).resolve().parents[1]
+
+
+def _path(p):
+    q = Path(p)
+    return q if q.is_absolute() else _ROOT / q
+
+
+def _rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _spheres(path):
+    return [{k: float(v) for k, v in r.items()} for r in _rows(path)]
+
+
+def _slab(zc, r, z0, z1):
+    """Volume of a sphere (centre height zc, radius r) between the planes z0 < z1."""
+    a, b = max(z0 - zc, -r), min(z1 - zc, r)
+    if b <= a:
+        return 0.0
+    return math.pi * ((r * r * b - b ** 3 / 3) - (r * r * a - a ** 3 / 3))
+
+
+def _band_yade_rule(spheres, floor=0.0):
+    """YADE packing_analysis.py's bulk band: one d_max above the floor to one d_max below the top
+    of the highest grain."""
+    dmax = max(s["d"] for s in spheres)
+    top = max(s["z"] + s["d"] / 2 for s in spheres)
+    return floor + dmax, top - dmax
+
+
+def _band_porosity(spheres, area, z0, z1):
+    vs = sum(_slab(s["z"], s["d"] / 2, z0, z1) for s in spheres)
+    return 1.0 - vs / (area * (z1 - z0))
+
+
+def sauter_diameter(spheres):
+    return sum(s["d"] ** 3 for s in spheres) / sum(s["d"] ** 2 for s in spheres)
+
+
+def carman_kozeny(n, d):
+    """k = n^3 d^2 / (180 (1 - n)^2) (literature.md section 3; d the Sauter mean)."""
+    return n ** 3 * d * d / (180.0 * (1.0 - n) ** 2)
+
+
+def van_der_hoef(n, d):
+    """van der Hoef et al. 2005 Stokes limit, F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)),
+    F = (1 - phi) K, k = d^2 / (18 phi K) (literature.md section 3)."""
+    phi = 1.0 - n
+    F = 10 * phi / (1 - phi) ** 2 + (1 - phi) ** 2 * (1 + 1.5 * math.sqrt(phi))
+    K = F / (1 - phi)
+    return d * d / (18 * phi * K)
+
+
+def _gate(run_dir, name, checks, notes=()):
+    """checks: list of dicts {check, value, reference, error, tolerance, why}; returns
+    max |error|/tolerance and writes checks.json."""
+    worst = 0.0
+    for c in checks:
+        c["score"] = abs(c["error"]) / c["tolerance"]
+        c["pass"] = c["score"] <= 1.0
+        worst = max(worst, c["score"])
+    out = {"metric": name, "worst_error_over_tolerance": worst, "checks": checks, "not_gated": list(notes)}
+    (Path(run_dir) / "checks.json").write_text(json.dumps(out, indent=1) + "\n")
+    for c in checks:
+        print(f"      {'PASS' if c['pass'] else 'FAIL'} {c['check']}: {c['value']:.6g} vs {c['reference']:.6g}, "
+              f"error {c['error']:.3g}, tolerance {c['tolerance']:.3g}", file=sys.stderr)
+    for n in notes:
+        print(f"      INFO {n}", file=sys.stderr)
+    return worst
+
+
+def _chk(check, value, reference, tolerance, why, relative=True):
+    err = (value - reference) / abs(reference) if relative else value - reference
+    return {"check": check, "value": value, "reference": reference, "error": err, "tolerance": tolerance, "why": why}
+
+
+# --- 1. YADE deposition vs quicksand's DEM -----------------------------------------------------
+
+def packing_vs_yade(result, run_dir, args):
+    """quicksand's packing scene (YADE's protocol: friction 0.5 while depositing) against the
+    YADE reference ensemble (reference_cases/yade/packing/summary.json):
+      porosity (YADE's band rule, recomputed from spheres.csv) and grain-grain coordination
+        2 N_gg/N: |mean_qs - mean_yade| <= n_sigma * s * sqrt(1/n_qs + 1/n_yade), s = YADE's
+        seed-to-seed std (the same protocol and sample size, so the same spread is expected);
+      sigma_zz / weight_above per slice = 1 within the DEM equilibrium tolerance, both codes."""
+    ys = json.loads(_path(args.get("yade", "reference_cases/yade/packing/summary.json")).read_text())
+    st = ys["statistics"][args.get("friction_key", "mu0.5")]
+    ny = len(st["seeds"])
+    nq = int(args.get("n_quicksand", 1))
+    nsig = float(args.get("n_sigma", 3.0))
+    eq = float(args.get("equilibrium_tolerance", 0.02))
+    sph = _spheres(Path(run_dir) / "spheres.csv")
+    area = float(args["lx"]) * float(args["ly"])
+    z0, z1 = _band_yade_rule(sph)
+    n_qs = _band_porosity(sph, area, z0, z1)
+    checks = []
+    for name, v, key in (("porosity (YADE band rule)", n_qs, "porosity"),
+                         ("coordination 2 N_gg / N", float(result["coordination"]), "coordination_grain_grain")):
+        s = st[key]["std"]
+        tol = nsig * s * math.sqrt(1.0 / nq + 1.0 / ny)
+        checks.append(_chk(name, v, st[key]["mean"], tol,
+                           f"{nsig:g} sigma of the difference of means: YADE std {s:.3g} over {ny} seeds, "
+                           f"{nq} quicksand seed(s)", relative=False))
+    worst_q = max(abs(p["sigma_zz"] / p["weight_above"] - 1) for p in result["stress_profile"])
+    checks.append(_chk("quicksand max |sigma_zz/weight_above - 1| over slices", worst_q, 0.0, eq,
+                       "static equilibrium across every plane (periodic sides); DEM stop tolerance", relative=False))
+    worst_y = max(abs(p["sigma_over_weight_above"] - 1) for r in ys["runs"] if r.get("friction") == st["friction"]
+                  for p in r["stress_profile"])
+    checks.append(_chk("YADE max |sigma_zz/weight_above - 1| over slices and seeds", worst_y, 0.0, eq,
+                       "the stored reference's own equilibrium", relative=False))
+    notes = [f"quicksand porosity by its own band rule {result['porosity']:.4f} (band {result['porosity_band']['z_min']:.4g}"
+             f"-{result['porosity_band']['z_max']:.4g} m), YADE rule band {z0:.4g}-{z1:.4g} m",
+             f"quicksand unbalanced_force_ratio {result.get('unbalanced_force_ratio')}, kinetic_ratio {result.get('kinetic_ratio')}"]
+    return _gate(run_dir, "packing_vs_yade", checks, notes)
+
+
+def yade_packing_consistency(result, run_dir, args):
+    """Quick mode (no YADE, no long deposition): the stored YADE reference's internal consistency:
+    per run, Eq. 1's sigma_zz per slice against the weight above (static equilibrium), the floor
+    force against the weight, the porosity recomputed here from the stored spheres CSV with the
+    band rule against the stored value, and the stored mean/std against the runs."""
+    d = _path(args.get("dir", "reference_cases/yade/packing"))
+    ys = json.loads((d / "summary.json").read_text())
+    st = ys["statistics"]["mu0.5"]
+    eq = float(args.get("equilibrium_tolerance", 1e-3))
+    area = float(args["lx"]) * float(args["ly"])
+    runs = [r for r in ys["runs"] if r.get("friction") == st["friction"]]
+    checks = []
+    worst_s = max(abs(p["sigma_zz"] / p["weight_above"] - 1) for r in runs for p in r["stress_profile"])
+    checks.append(_chk("YADE max |sigma_zz/weight_above - 1|", worst_s, 0.0, eq,
+                       "static equilibrium: YADE stop rule unbalanced force < 1e-3", relative=False))
+    worst_f = max(abs(r["floor_force_over_weight"] - 1) for r in runs)
+    checks.append(_chk("YADE max |floor force/weight - 1|", worst_f, 0.0, eq, "static equilibrium of the whole sample",
+                       relative=False))
+    worst_n = 0.0
+    for r in runs:
+        sph = _spheres(d / f"spheres_seed{r['seed']}_mu{r['friction']:g}.csv")
+        z0, z1 = _band_yade_rule(sph)
+        worst_n = max(worst_n, abs(_band_porosity(sph, area, z0, z1) - r["porosity"]))
+    checks.append(_chk("porosity recomputed from the spheres CSVs vs stored", worst_n, 0.0, 1e-9,
+                       "same formula (exact slab volumes), round-off only", relative=False))
+    ps = [r["porosity"] for r in runs]
+    m = sum(ps) / len(ps)
+    s = math.sqrt(sum((p - m) ** 2 for p in ps) / (len(ps) - 1))
+    checks.append(_chk("stored porosity mean and sample std vs the runs", abs(m - st["porosity"]["mean"]) + abs(s - st["porosity"]["std"]),
+                       0.0, 1e-12, "arithmetic", relative=False))
+    return _gate(run_dir, "yade_packing_consistency", checks)
+
+
+# --- 2./3. LBM on a deposited packing: PFV, Carman-Kozeny, van der Hoef ----------------------
+
+def _bulk_permeability(result, run_dir, args):
+    """Permeability of the bulk band of a packing from one flow run, and the band's porosity.
+    The band is YADE's rule (d_max above the floor to d_max below the highest top; args.floor =
+    the floor height in the scene's frame, the shift that made room for the fluid layers). Steady
+    momentum balance of a slab: -dp/dz A h = the seepage force on the solid inside it; each
+    grain's force is split by its volume fraction inside the band (the pressure-gradient part of
+    the force is distributed by volume; slicing by centres instead changes F_band by a whole grain
+    at each end). U is uniform in z (continuity), so k_band = mu U A h / F_band, with
+    mu U = permeability |grad p| = permeability F_total/(A lz): k_band = permeability F_total h /
+    (lz F_band). Porosity: exact slab volumes over the same band."""
+    sph = _spheres(Path(run_dir) / "forces.csv")
+    lx, ly, lz = (float(v) for v in args["box"])
+    z0, z1 = _band_yade_rule(sph, float(args.get("floor", 0.0)))
+    f_band = sum(s["fz"] * _slab(s["z"], s["d"] / 2, z0, z1) / (math.pi * s["d"] ** 3 / 6) for s in sph)
+    f_tot = sum(s["fz"] for s in sph)
+    k = result["permeability"] * f_tot * (z1 - z0) / (lz * f_band)
+    n = _band_porosity(sph, lx * ly, z0, z1)
+    return k, n, sauter_diameter(sph), (z0, z1)
+
+
+def bulk_permeability(result, run_dir, args):
+    k, n, d32, band = _bulk_permeability(result, run_dir, args)
+    ck, vdh = carman_kozeny(n, d32), van_der_hoef(n, d32)
+    info = {"k_bulk": k, "porosity_band": n, "band": band, "sauter_diameter": d32, "carman_kozeny_180": ck,
+            "van_der_hoef_2005": vdh, "k_over_ck": k / ck, "k_over_vdh": k / vdh,
+            "permeability_whole_column": result["permeability"], "porosity_lattice": result.get("porosity"),
+            "nodes_per_sauter_diameter": d32 / result["units"]["dx"]}
+    (Path(run_dir) / "bulk_permeability.json").write_text(json.dumps(info, indent=1) + "\n")
+    print(f"      INFO bulk k {k:.4g} m^2, n {n:.4f} over z {band[0]:.4g}-{band[1]:.4g} m, d32 {d32:.4g} m "
+          f"({info['nodes_per_sauter_diameter']:.1f} nodes): k/CK {k / ck:.4f}, k/vdH {k / vdh:.4f}", file=sys.stderr)
+    return k
+
+
+def carman_kozeny_bulk(result, run_dir, args):
+    k, n, d32, band = _bulk_permeability(result, run_dir, args)
+    return carman_kozeny(n, d32), (f"Carman-Kozeny 180 (literature.md section 3), bulk band porosity n = {n:.4f} "
+                                   f"(YADE band rule), Sauter d = {d32 * 1e3:.4f} mm; vdH 2005: {van_der_hoef(n, d32):.4g} m^2")
+
+
+def _pearson(a, b):
+    ma, mb = sum(a) / len(a), sum(b) / len(b)
+    sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
+    saa = sum((x - ma) ** 2 for x in a)
+    sbb = sum((y - mb) ** 2 for y in b)
+    return sab / math.sqrt(saa * sbb)
+
+
+def pfv_cross_check(result, run_dir, args):
+    """quicksand LBM on YADE's seed-1 packing vs YADE PeriodicFlowEngine (reference_cases/yade/pfv_flow):
+      force balance: sum F_z/(dp A) = 1 for quicksand (result.force_balance_error) and PFV (stored);
+      bulk per-grain F_z correlation (PFV's bulk ids: centre > d_max from either boundary) >= r_min;
+      permeability ratio k_PFV/k_quicksand over the same sample length (PFV's L) against PFV's
+      documented over-prediction on random packings: a consistency band, not an accuracy gate."""
+    d = _path(args.get("dir", "reference_cases/yade/pfv_flow"))
+    ps = json.loads((d / "summary.json").read_text())
+    pf = {int(r["id"]): r for r in _rows(d / "forces.csv")}
+    qs = _rows(Path(run_dir) / "forces.csv")
+    checks = []
+    checks.append(_chk("quicksand |sum F_z - dp A|/(dp A)", result["force_balance_error"], 0.0,
+                       float(args.get("balance_tolerance", 1e-4)),
+                       "Zou-He faces' momentum flux O(d rho/rho x rho u^2/dp) (case force_balance_packing)", relative=False))
+    checks.append(_chk("PFV sum F_z/(dp A)", ps["sum_fz_over_dp_A"], 1.0, 1e-6,
+                       "PFV's balance is exact up to its linear solver (external-tools.md)"))
+    bulk = ps["bulk_ids"]
+    a = [float(qs[i]["fz"]) for i in bulk]
+    b = [float(pf[i]["fz"]) for i in bulk]
+    r = _pearson(a, b)
+    rmin = float(args.get("r_min", 0.8))
+    checks.append({"check": f"bulk per-grain F_z correlation quicksand vs PFV ({len(bulk)} grains)", "value": r,
+                   "reference": 1.0, "error": 1.0 - r, "tolerance": 1.0 - rmin,
+                   "why": args.get("r_why", "pass when r >= r_min")})
+    lx, ly, lz = (float(v) for v in args["box"])
+    k_qs = result["permeability"] * ps["sample_length"] / lz   # empty fluid layers carry no pressure drop
+    ratio = ps["permeability"] / k_qs
+    checks.append(_chk("k_PFV / k_quicksand (same L, A, dp)", ratio, float(args["ratio_reference"]),
+                       float(args["ratio_tolerance"]), args.get("ratio_why", "")))
+    notes = [f"k_quicksand over PFV's length {k_qs:.4g} m^2 (column {result['permeability']:.4g}), k_PFV {ps['permeability']:.4g}, "
+             f"CK over PFV's porosity {ps['permeability_carman_kozeny_180']:.4g}: k_qs/CK = {k_qs / ps['permeability_carman_kozeny_180']:.4f}",
+             f"quicksand converged {result.get('converged')}, mach {result.get('mach')}, reynolds {result.get('reynolds')}"]
+    return _gate(run_dir, "pfv_cross_check", checks, notes)
+
+
+# --- 5. quick condition: momentum balance, Terzaghi, classical i_c ----------------------------
+
+def quick_condition_checks(result, run_dir, args):
+    """The quick-condition pipeline against the momentum balance and Terzaghi's effective stress
+    (tests/integration/check_quick.py's formulas):
+      critical_gradient_force_balance vs critical_gradient_analytic_geometric (tol_balance);
+      sigma_zz at i = 0 per slice vs weight_above (stress.csv, slices with weight above > 10 % of
+        the bottom's; tol_hydrostatic);
+      each used slice's zero crossing vs i_ref W/F_up, the gradient at which the seepage force on
+        the material above the slice (slice-averaged, from forces.csv) equals its submerged weight
+        (tol_zero).
+    The intersection and the bottom slice against the classical i_c are gated only when
+    args.tol_classical is given (a sample-size argument), otherwise reported."""
+    rd = Path(run_dir)
+    rows = _rows(rd / "stress.csv")
+    forces = _rows(rd / "forces.csv")
+    ic = result["critical_gradient_analytic_geometric"]
+    checks = [_chk("critical_gradient_force_balance vs analytic (geometric n)", result["critical_gradient_force_balance"], ic,
+                   float(args.get("tol_balance", 0.01)), "LBM momentum balance: seepage force total = i gamma_w dL A")]
+    rest = [r for r in rows if float(r["i"]) == 0.0]
+    w0 = float(rest[0]["weight_above"])
+    for r in rest:
+        w = float(r["weight_above"])
+        if w > 0.1 * w0:
+            checks.append(_chk(f"slice {r['slice']} sigma_zz/weight_above at i = 0", float(r["sigma_zz"]), w,
+                               float(args.get("tol_hydrostatic", 0.02)), "DEM static equilibrium (periodic sides)"))
+    i_ref = result["reference_gradient"]
+    for f in result["slice_fits"]:
+        if not f["used"]:
+            continue
+        z0, z1 = f["z_min"], f["z_max"]
+        w = up = 0.0
+        for g in forces:
+            ell = min(max(float(g["z"]) - z0, 0.0), z1 - z0)
+            fz = float(g["fz"])
+            w += fz / float(g["fz_over_weight"]) * ell
+            up += fz * ell
+        checks.append(_chk(f"slice {f['slice']} zero crossing vs effective-stress prediction", f["zero_crossing"],
+                           i_ref * w / up, float(args.get("tol_zero", 0.02)),
+                           "Terzaghi with the actual seepage-force distribution; linear elastic DEM response"))
+    bottom = result["slice_fits"][0]["zero_crossing"]
+    line = (f"intersection {result['critical_gradient']:.4f} (spread {result.get('critical_gradient_spread')}), bottom slice "
+            f"{bottom:.4f}, zero-crossing mean {result.get('critical_gradient_zero_crossing')}, motion "
+            f"{result.get('critical_gradient_motion')}; classical i_c {ic:.4f} (geometric n {result.get('porosity_geometric')}), "
+            f"{result['critical_gradient_analytic']:.4f} (lattice n); intersection/classical - 1 = "
+            f"{result['critical_gradient'] / ic - 1:+.4f}")
+    notes = [line]
+    if "tol_classical" in args:
+        checks.append(_chk("intersection vs classical i_c (geometric n)", result["critical_gradient"], ic,
+                           float(args["tol_classical"]), args.get("classical_why", "")))
+    return _gate(run_dir, "quick_condition_checks", checks, notes)
