@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
 
 #include "app/drivers.hpp"
 #include "app/guards.hpp"
@@ -112,7 +114,15 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
       if (domain.solid[c] >= 0 && (k == 0 || k + 1 == std::size_t(grid.nz)))
         reader.fail("geometry.box", "spheres reach the pressure faces z = 0 or z = lz: leave fluid layers above and below");
     }
-  lbm::Topology topo(domain);
+  std::unique_ptr<lbm::Topology> topo_ptr;
+  try {
+    topo_ptr = std::make_unique<lbm::Topology>(domain);
+  } catch (const std::invalid_argument& e) {
+    reader.fail("geometry", fmt::format("{} ({} x {} x {} lattice): there is no fluid to solve for; lower the solid "
+                                        "fraction or the grain sizes, or refine the lattice",
+                                        e.what(), grid.nx, grid.ny, grid.nz));
+  }
+  const lbm::Topology& topo = *topo_ptr;
   stages.add("geometry", sw.seconds());
   progress.line("{}: {} x {} x {} lattice, {} fluid nodes, dx = {:.4g} m, dt = {:.4g} s", sc.name, grid.nx, grid.ny,
                 grid.nz, topo.size(), units.dx(), units.dt());
