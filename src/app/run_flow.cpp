@@ -212,7 +212,7 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
   j["body_force_lu"] = fz == lbm::Face::pressure ? 0.0 : G_lu;
   j["mlups"] = double(topo.size()) * double(rep.steps) / t_solve / 1e6;
   j["fluid_nodes"] = topo.size();
-  j["lattice"] = {{"collision", schemes.collision}, {"tau", cp.tau}, {"magic", cp.magic},
+  j["lattice"] = {{"accuracy", sc.lattice.accuracy.name}, {"collision", schemes.collision}, {"tau", cp.tau}, {"magic", cp.magic},
                   {"solid_boundary", schemes.solid}, {"pressure_boundary", schemes.pressure},
                   {"precision", schemes.precision}, {"nx", grid.nx}, {"ny", grid.ny}, {"nz", grid.nz}};
   j["units"] = units_json(units);

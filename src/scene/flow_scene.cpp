@@ -5,8 +5,19 @@
 
 namespace qs::scene {
 
+AccuracyPreset accuracy_preset(const std::string& name) {
+  if (name == "fast") return {name, "halfway_bounce_back", 8};
+  if (name == "balanced") return {name, "bouzidi", 12};
+  if (name == "accurate") return {name, "bouzidi", 32};
+  return {};
+}
+
 LatticeSpec read_lattice(const Reader& r, const SchemeNames& names) {
   LatticeSpec l;
+  if (r.has("lattice.accuracy")) {
+    l.accuracy = accuracy_preset(r.choice("lattice.accuracy", {"fast", "balanced", "accurate"}));
+    l.solid_boundary = l.accuracy.solid_boundary;
+  }
   l.collision = r.choice("lattice.collision", names.collision, l.collision);
   l.tau = r.number("lattice.tau", l.tau, "", Range::above(0.5));
   l.magic = r.number("lattice.magic", l.magic, "", Range::positive());
@@ -39,14 +50,18 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
                                                                                    : std::sqrt(2.0) * M_PI / 6;
     g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true});
     g.diameter = r.number("geometry.diameter", "m", Range::positive());
-    g.nodes_per_diameter = r.number("geometry.nodes_per_diameter", "", Range::closed(2, 10000));
+    g.nodes_per_diameter = s.lattice.accuracy.nodes > 0
+                               ? r.number("geometry.nodes_per_diameter", s.lattice.accuracy.nodes, "", Range::closed(2, 10000))
+                               : r.number("geometry.nodes_per_diameter", "", Range::closed(2, 10000));
     g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes");
   } else {
     g.file = r.path("geometry.file");
     const auto b = r.numbers("geometry.box", "m", Range::positive());
     if (b.size() != 3) r.fail("geometry.box", "expected [lx, ly, lz] in m, each > 0");
     g.box = {b[0], b[1], b[2]};
-    g.nodes_per_d_min = r.number("geometry.nodes_per_d_min", "", Range::closed(2, 10000));
+    g.nodes_per_d_min = s.lattice.accuracy.nodes > 0
+                            ? r.number("geometry.nodes_per_d_min", s.lattice.accuracy.nodes, "", Range::closed(2, 10000))
+                            : r.number("geometry.nodes_per_d_min", "", Range::closed(2, 10000));
   }
   s.drive.pressure_drop = r.optional_number("drive.pressure_drop", "Pa", Range::non_negative());
   s.drive.body_force = r.optional_number("drive.body_force", "N/m^3", Range::non_negative());

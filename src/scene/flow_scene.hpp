@@ -15,7 +15,22 @@ struct SchemeNames {
   std::vector<std::string> collision, solid_boundary, pressure_boundary;
 };
 
+// [lattice] accuracy = "fast" | "balanced" | "accurate": defaults for the solid boundary and the
+// resolution chosen from the measured simple-cubic drag convergence table (validation/
+// sc_drag_*, TRT, tau 1; errors vs Zick & Homsy over c = 0.027-0.343); every key can still be
+// set on its own and wins.
+//   fast:     halfway_bounce_back,  8 nodes per (smallest) diameter: -15.5 % to +3.0 %
+//   balanced: bouzidi,             12 nodes: within 5 % (-0.7 % to -3.1 %)
+//   accurate: bouzidi,             32 nodes: within 1 % (-0.6 % to -0.8 %)
+struct AccuracyPreset {
+  std::string name = "";  // empty: no preset
+  std::string solid_boundary = "halfway_bounce_back";
+  double nodes = 0;       // 0: the scene must give its resolution key
+};
+AccuracyPreset accuracy_preset(const std::string& name);
+
 struct LatticeSpec {
+  AccuracyPreset accuracy;
   std::string collision = "trt";
   double tau = 1.0;
   double magic = 3.0 / 16.0;

@@ -1,0 +1,54 @@
+// Scene reading: the accuracy shorthand sets defaults that explicit keys override.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scene/flow_scene.hpp"
+
+using namespace qs::scene;
+
+namespace {
+const SchemeNames kNames{{"bgk", "trt"}, {"halfway_bounce_back", "bouzidi"}, {"zou_he"}};
+const char* kBase = R"(kind = "flow"
+[geometry]
+type = "sphere_array"
+solid_fraction = 0.125
+diameter = 1e-3
+[drive]
+pressure_drop = 1e-4
+)";
+}  // namespace
+
+TEST(FlowScene, AccuracyPresetSetsBoundaryAndResolution) {
+  auto r = Reader::from_string(std::string(kBase) + "[lattice]\naccuracy = \"balanced\"\n");
+  const auto s = read_flow_scene(r, kNames);
+  EXPECT_EQ(s.lattice.solid_boundary, "bouzidi");
+  EXPECT_EQ(s.geometry.nodes_per_diameter, 12);
+}
+
+TEST(FlowScene, ExplicitKeysOverrideThePreset) {
+  auto r2 = Reader::from_string(std::string(R"(kind = "flow"
+[geometry]
+type = "sphere_array"
+solid_fraction = 0.125
+diameter = 1e-3
+nodes_per_diameter = 20
+[drive]
+pressure_drop = 1e-4
+[lattice]
+accuracy = "accurate"
+solid_boundary = "halfway_bounce_back"
+)"));
+  const auto s = read_flow_scene(r2, kNames);
+  EXPECT_EQ(s.lattice.solid_boundary, "halfway_bounce_back");
+  EXPECT_EQ(s.geometry.nodes_per_diameter, 20);
+}
+
+TEST(FlowScene, WithoutPresetTheResolutionIsRequired) {
+  auto r = Reader::from_string(kBase);
+  EXPECT_THROW(read_flow_scene(r, kNames), qs::InputError);
+}
+
+TEST(FlowScene, UnknownPresetIsBadInput) {
+  auto r = Reader::from_string(std::string(kBase) + "[lattice]\naccuracy = \"best\"\n");
+  EXPECT_THROW(read_flow_scene(r, kNames), qs::InputError);
+}
