@@ -6,7 +6,7 @@ HISTORY ?= reports/history.sqlite
 BIN     := $(BUILD)/bin/quicksand
 SCHEMES ?= default
 
-.PHONY: all deps build test run paper validate validate-quick bench report tradeoff clean
+.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff clean
 
 all: build
 
@@ -38,9 +38,14 @@ paper: build
 
 validate: build
 	@scripts/install-deps.sh validate
-	$(PY) reference_cases/regenerate.py
+	$(PY) reference_cases/regenerate.py --keep-incomplete
 	$(PY) validation/run.py --mode full --bin $(BIN) --schemes $(SCHEMES)
 	$(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY)
+
+# Regenerate every external reference whose inputs changed, incomplete ones included (long).
+references:
+	@scripts/install-deps.sh validate
+	$(PY) reference_cases/regenerate.py
 
 validate-quick: build
 	$(PY) validation/run.py --mode quick --bin $(BIN)

@@ -144,6 +144,10 @@ def main():
     ap.add_argument("--case", action="append", help="case name or its last part (repeatable)")
     ap.add_argument("--force", action="store_true", help="re-run even when the input hash matches")
     ap.add_argument("--list", action="store_true", help="list the cases and their cache status")
+    ap.add_argument("--keep-incomplete", action="store_true",
+                    help="use the stored data of a case marked incomplete instead of re-running it "
+                         "(make validate: the friction-0 YADE packings and the 48^3 SC runs take longer than "
+                         "its 30-minute budget; regenerate them with `regenerate.py --case NAME`)")
     a = ap.parse_args()
     cases = load_cases()
     if a.case:
@@ -170,6 +174,9 @@ def main():
         if st.startswith("inputs missing"):
             print("[%s] FAILED: %s" % (c["name"], st))
             failed.append(c)
+            continue
+        if st == "incomplete" and a.keep_incomplete and not a.force:
+            print("[%s] incomplete, using the stored data (--keep-incomplete); see its provenance.json note" % c["name"])
             continue
         if st == "cached" and not a.force:
             print("[%s] cached (input hash %s matches provenance.json), nothing to do" % (c["name"], digest[:12]))
