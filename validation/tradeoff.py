@@ -26,8 +26,11 @@ ZH = {0.125: 4.292}  # Zick & Homsy 1982, shared/reference/zick-homsy-1982-simpl
 
 
 def run(binary, sets, out):
+    # Steady tolerance per precision: float's windowed residual bottoms out near 1e-7 (round-off),
+    # so 1e-7 would run it to max_steps; 1e-5 leaves ~1e-4 of the drag to come in either.
+    tol = "1e-5" if sets.get("lattice.precision") == "float" else "1e-7"
     cmd = [binary, "run", str(ROOT / "scenes/flow/sc-0125.toml"), "--out", str(out), "--quiet",
-           "--set", "run.tolerance=1e-7"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+           "--set", f"run.tolerance={tol}"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
     t0 = time.monotonic()
     r = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - t0
