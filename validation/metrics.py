@@ -294,6 +294,20 @@ def pfv_cross_check(result, run_dir, args):
 
 # --- 5. quick condition: momentum balance, Terzaghi, classical i_c ----------------------------
 
+def effective_stress_zero(z0, z1, forces, i_ref):
+    """The gradient at which the slice-averaged effective stress of the slice [z0, z1] vanishes:
+    the seepage force on the grains above balances their submerged weight. Each grain (forces.csv
+    rows at the reference gradient i_ref) loads the part of the slice below its centre, so the
+    slice average of the load above z is sum_k X_k l_k, l_k = clamp(z_k - z0, 0, z1 - z0)."""
+    w = up = 0.0
+    for g in forces:
+        ell = min(max(float(g["z"]) - z0, 0.0), z1 - z0)
+        fz = float(g["fz"])
+        w += fz / float(g["fz_over_weight"]) * ell
+        up += fz * ell
+    return i_ref * w / up
+
+
 def quick_condition_checks(result, run_dir, args):
     """The quick-condition pipeline against the momentum balance and Terzaghi's effective stress
     (tests/integration/check_quick.py's formulas):
@@ -322,15 +336,8 @@ def quick_condition_checks(result, run_dir, args):
     for f in result["slice_fits"]:
         if not f["used"]:
             continue
-        z0, z1 = f["z_min"], f["z_max"]
-        w = up = 0.0
-        for g in forces:
-            ell = min(max(float(g["z"]) - z0, 0.0), z1 - z0)
-            fz = float(g["fz"])
-            w += fz / float(g["fz_over_weight"]) * ell
-            up += fz * ell
         checks.append(_chk(f"slice {f['slice']} zero crossing vs effective-stress prediction", f["zero_crossing"],
-                           i_ref * w / up, float(args.get("tol_zero", 0.02)),
+                           effective_stress_zero(f["z_min"], f["z_max"], forces, i_ref), float(args.get("tol_zero", 0.02)),
                            "Terzaghi with the actual seepage-force distribution; linear elastic DEM response"))
     bottom = result["slice_fits"][0]["zero_crossing"]
     line = (f"intersection {result['critical_gradient']:.4f} (spread {result.get('critical_gradient_spread')}), bottom slice "

@@ -28,6 +28,8 @@ import tempfile
 from pathlib import Path
 
 root = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(root / "validation"))
+from metrics import effective_stress_zero  # noqa: E402  (the one implementation, shared with the harness)
 binary = sys.argv[1] if len(sys.argv) > 1 else str(root / "build/bin/quicksand")
 # Tolerances (relative), each with its reason:
 HYDROSTATIC = 0.02   # DEM equilibrium tolerance (unbalanced force ratio 1e-3) on slice averages
@@ -79,15 +81,7 @@ for k, f in fits.items():
     syy = sum((y - my) ** 2 for y in ys)
     r2 = sxy * sxy / (sxx * syy)
     check(f"linear slice {k}", r2 > LINEAR_R2, f"R^2 = {r2:.6f} over {len(pts)} static points")
-    # Slice-averaged load above z: each grain counts over the part of the slice below its centre.
-    z0, z1 = f["z_min"], f["z_max"]
-    w = f_up = 0.0
-    for g in forces:
-        ell = min(max(float(g["z"]) - z0, 0.0), z1 - z0)
-        fz = float(g["fz"])
-        w += fz / float(g["fz_over_weight"]) * ell
-        f_up += fz * ell
-    predicted = i_ref * w / f_up
+    predicted = effective_stress_zero(f["z_min"], f["z_max"], forces, i_ref)
     check(f"zero crossing slice {k}", abs(f["zero_crossing"] / predicted - 1) < PREDICTED_ZERO,
           f"{f['zero_crossing']:.4f} vs {predicted:.4f} from the force distribution "
           f"(classical {j['critical_gradient_analytic_geometric']:.4f})")
