@@ -8,7 +8,9 @@ Prints, per case, the cheapest setting (wall time) that reaches 1 % and 5 %.
 
   /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full]
 
-The default grid is the subset this 2-core machine affords in ~15 minutes; --full adds the
+Every run is capped at 20 000 steps: the double runs converge well before; float runs stall
+above the steady tolerance (absolute populations in float lose the small velocity signal to
+round-off) and are recorded with converged = False. The default grid is the subset this 2-core machine affords in ~15 minutes; --full adds the
 finer resolutions, tau 0.55/1.5 and the solid-boundary axis. Timings are medians of one run each:
 relative, not absolute, figures (the machine may be shared).
 """
@@ -30,7 +32,7 @@ def run(binary, sets, out):
     # so 1e-7 would run it to max_steps; 1e-5 leaves ~1e-4 of the drag to come in either.
     tol = "1e-5" if sets.get("lattice.precision") == "float" else "1e-7"
     cmd = [binary, "run", str(ROOT / "scenes/flow/sc-0125.toml"), "--out", str(out), "--quiet",
-           "--set", f"run.tolerance={tol}"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+           "--set", f"run.tolerance={tol}", "--set", "run.max_steps=20000"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
     t0 = time.monotonic()
     r = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - t0
@@ -66,16 +68,16 @@ def main(argv=None):
         mem = max(s["peak_memory_mib"] for s in j["stages"])
         rows.append({"case": "sc_drag_c0125", "setting": setting, "collision": c, "tau": tau, "precision": p,
                      "nodes_per_diameter": n, "error": e, "wall_time_s": j["wall_time_s"], "memory_mib": mem,
-                     "mlups": j["mlups"], "solid_boundary": sb})
+                     "mlups": j["mlups"], "solid_boundary": sb, "converged": j["converged"]})
         print(f"[{k}/{len(grid)}] {setting}: error {100 * e:+.2f} %, {j['wall_time_s']:.1f} s", file=sys.stderr)
     cols = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
-            "memory_mib", "mlups", "solid_boundary"]
+            "memory_mib", "mlups", "solid_boundary", "converged"]
     with open(out / "tradeoff.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
     for target in (0.01, 0.05):
-        ok = [r for r in rows if abs(r["error"]) <= target]
+        ok = [r for r in rows if abs(r["error"]) <= target and r["converged"]]
         if ok:
             best = min(ok, key=lambda r: r["wall_time_s"])
             print(f"sc_drag_c0125: cheapest within {100 * target:g} %: {best['setting']} "
