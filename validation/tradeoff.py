@@ -41,12 +41,40 @@ def run(binary, sets, out):
     return json.loads((out / "result.json").read_text()), wall, ""
 
 
+def summarize(rows):
+    """Cheapest setting per target. A setting counts only if it and every finer resolution of the
+    same family (solid, collision, tau, precision) stay within the target and converged: the
+    staircase error changes sign with resolution, and a lucky crossing is not an accuracy level."""
+    fam = {}
+    for r in rows:
+        fam.setdefault((r.get("solid_boundary"), r["collision"], str(r["tau"]), r["precision"]), []).append(r)
+    for target in (0.01, 0.05):
+        ok = []
+        for members in fam.values():
+            members.sort(key=lambda r: float(r["nodes_per_diameter"]))
+            for k, r in enumerate(members):
+                finer = members[k:]
+                if all(abs(float(x["error"])) <= target and str(x["converged"]) == "True" for x in finer):
+                    ok.append(r)
+                    break
+        if ok:
+            best = min(ok, key=lambda r: float(r["wall_time_s"]))
+            print(f"sc_drag_c0125: cheapest within {100 * target:g} % (and at every finer resolution swept): "
+                  f"{best['setting']} ({100 * float(best['error']):+.2f} %, {float(best['wall_time_s']):.1f} s)")
+        else:
+            print(f"sc_drag_c0125: no setting within {100 * target:g} % at all finer resolutions")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=str(ROOT / "build/bin/quicksand"))
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
+    ap.add_argument("--summarize", action="store_true", help="only summarize an existing tradeoff.csv")
     a = ap.parse_args(argv)
+    if a.summarize:
+        summarize(list(csv.DictReader(open(Path(a.out) / "tradeoff.csv"))))
+        return 0
     npd = [6, 8, 12, 16, 24, 32] if a.full else [6, 8, 12, 16]
     coll = ["bgk", "trt", "mrt"]
     taus = [0.55, 0.8, 1.0, 1.5] if a.full else [1.0]
@@ -76,14 +104,7 @@ def main(argv=None):
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
-    for target in (0.01, 0.05):
-        ok = [r for r in rows if abs(r["error"]) <= target and r["converged"]]
-        if ok:
-            best = min(ok, key=lambda r: r["wall_time_s"])
-            print(f"sc_drag_c0125: cheapest within {100 * target:g} %: {best['setting']} "
-                  f"({100 * best['error']:+.2f} %, {best['wall_time_s']:.1f} s)")
-        else:
-            print(f"sc_drag_c0125: no setting within {100 * target:g} %")
+    summarize(rows)
     print(f"wrote {out / 'tradeoff.csv'} ({len(rows)} runs)")
     return 0
 
