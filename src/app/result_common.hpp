@@ -7,6 +7,8 @@
 #include "core/progress.hpp"
 #include "core/units.hpp"
 #include "io/json_out.hpp"
+#include "lbm/schemes.hpp"
+#include "scene/flow_scene.hpp"
 
 namespace qs::app {
 
@@ -17,6 +19,12 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
   j["version"] = QS_VERSION;
   j["scene"] = opt.scene_path;
   return j;
+}
+
+// The registry's names, for the scene readers (scene/ does not see lbm/).
+inline scene::SchemeNames registered_schemes() {
+  return {lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
+          lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
 }
 
 inline io::Json units_json(const Units& u) {

@@ -37,8 +37,7 @@ double duct_flow_rate(double G, double mu, double s) {
 
 void run_flow(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch total;
-  const scene::SchemeNames names{lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
-                                 lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
+  const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_flow_scene(reader, names);
   reader.finish();
   Progress progress(opt.quiet);

@@ -20,8 +20,7 @@ namespace qs::app {
 
 void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch total;
-  const scene::SchemeNames names{lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
-                                 lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
+  const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_quick_scene(reader, names);
   reader.finish();
   Progress progress(opt.quiet);
