@@ -39,8 +39,10 @@ paper: build
 validate: build
 	@scripts/install-deps.sh validate
 	$(PY) reference_cases/regenerate.py --keep-incomplete
-	$(PY) validation/run.py --mode full --bin $(BIN) --schemes $(SCHEMES)
-	$(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY)
+	@# The history records failing runs too (that is what the nightly report is for); the
+	@# target still exits with the harness's status.
+	$(PY) validation/run.py --mode full --bin $(BIN) --schemes $(SCHEMES); s=$$?; \
+	  $(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY); exit $$s
 
 # Regenerate every external reference whose inputs changed, incomplete ones included (long).
 references:
