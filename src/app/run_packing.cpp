@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "app/deposition.hpp"
 #include "app/drivers.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -20,8 +21,6 @@
 namespace qs::app {
 namespace {
 
-io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); }
-
 io::Json mat_json(const Mat3& m) {
   io::Json a = io::Json::array();
   for (int r = 0; r < 3; ++r) a.push_back({m(r, 0), m(r, 1), m(r, 2)});
@@ -36,49 +35,6 @@ std::vector<io::SphereRow> rows(const dem::Simulation& sim) {
   return out;
 }
 
-struct StageReport {
-  std::string name;
-  double friction = 0.0;
-  dem::RelaxResult relax;
-  double wall_s = 0.0, simulated_s = 0.0, memory_mib = 0.0;
-};
-
-StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem::RelaxCriteria& c, Progress& progress) {
-  Stopwatch sw;
-  StageReport s;
-  s.name = name;
-  s.friction = sim.law().friction;
-  const double t0 = sim.time();
-  progress.line("{}: friction {:g}, dt {:.4g} s, tolerances {:g} (unbalanced), {:g} (kinetic)", name, s.friction,
-                sim.dt(), c.unbalanced_force_ratio, c.kinetic_ratio);
-  s.relax = sim.relax(c, [&](long long steps, const dem::Equilibrium& e) {
-    progress.tick("{}: step {}, t = {:.4g} s, unbalanced {:.3g}, kinetic {:.3g}, contacts {}", name, steps,
-                  sim.time() - t0, e.unbalanced_force_ratio, e.kinetic_ratio, e.contacts);
-  });
-  s.wall_s = sw.seconds();
-  s.simulated_s = sim.time() - t0;
-  s.memory_mib = peak_memory_mib();
-  progress.line("{}: {} after {} steps ({:.4g} s simulated, {:.3g} s wall), unbalanced {:.3g}, kinetic {:.3g}", name,
-                s.relax.converged ? "converged" : "NOT converged", s.relax.steps, s.simulated_s, s.wall_s,
-                s.relax.final.unbalanced_force_ratio, s.relax.final.kinetic_ratio);
-  if (!s.relax.converged)
-    Progress::warn("{}: equilibrium not reached in relax.max_steps = {}; results are of an unsettled sample", name,
-                   c.max_steps);
-  return s;
-}
-
-io::Json stage_json(const StageReport& s) {
-  return {{"name", s.name},
-          {"friction", s.friction},
-          {"steps", s.relax.steps},
-          {"simulated_time_s", s.simulated_s},
-          {"wall_time_s", s.wall_s},
-          {"peak_memory_mib", s.memory_mib},
-          {"converged", s.relax.converged},
-          {"unbalanced_force_ratio", finite_or_null(s.relax.final.unbalanced_force_ratio)},
-          {"kinetic_ratio", s.relax.final.kinetic_ratio}};
-}
-
 }  // namespace
 
 void run_packing(const scene::Reader& scene, const RunOptions& opt) {
@@ -88,29 +44,17 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
   scene.finish();
   Progress progress(opt.quiet);
 
+  auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress, [&](const dem::Simulation& placed) {
+    io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", rows(placed));
+    progress.line("packing '{}': {} grains, {:g}-{:g} mm, box {:g} x {:g} mm, initial top {:.4g} mm", sc.name,
+                  sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
+                  placed.top() * 1e3);
+  });
+  dem::Simulation& sim = dep.sim;
+  const std::vector<StageReport>& stages = dep.stages;
+  const dem::RelaxCriteria crit = relax_criteria(sc.relax);
   const dem::BetaGrading grading{sc.grains.d_min, sc.grains.d_max, sc.grains.beta_a, sc.grains.beta_b};
-  const auto diameters = dem::sample_diameters(grading, static_cast<std::size_t>(sc.grains.count), sc.grains.seed);
-  dem::Grains grains = dem::place_on_grid(diameters, sc.grains.density, sc.box.lx, sc.box.ly, sc.grains.seed);
-
-  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity,
-                      sc.contact.deposition_friction};
-  dem::SimulationOptions so;
-  so.time_step_fraction = sc.contact.time_step_fraction;
-  so.gravity = sc.gravity.g;
-  dem::Simulation sim(std::move(grains), dem::Box{sc.box.lx, sc.box.ly}, law, so);
-  io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", rows(sim));
-  progress.line("packing '{}': {} grains, {:g}-{:g} mm, box {:g} x {:g} mm, initial top {:.4g} mm", sc.name,
-                sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
-                sim.top() * 1e3);
-
-  const dem::RelaxCriteria crit{sc.relax.unbalanced_force_ratio, sc.relax.kinetic_ratio, sc.relax.max_steps,
-                                sc.relax.check_every};
-  std::vector<StageReport> stages;
-  stages.push_back(relax_stage(sim, "deposition", crit, progress));
-  if (sc.contact.friction != sc.contact.deposition_friction) {
-    sim.set_friction(sc.contact.friction);
-    stages.push_back(relax_stage(sim, "relax_with_friction", crit, progress));
-  }
+  const std::vector<double> diameters(sim.grains().d.begin(), sim.grains().d.end());
 
   Stopwatch sw_out;
   const dem::PackingMetrics pm = dem::measure_packing(sim);

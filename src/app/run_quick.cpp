@@ -4,13 +4,12 @@
 #include <fmt/format.h>
 #include <fstream>
 
+#include "app/deposition.hpp"
 #include "app/drivers.hpp"
 #include "app/guards.hpp"
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "coupling/quick_condition.hpp"
-#include "dem/placement.hpp"
-#include "dem/psd.hpp"
 #include "io/json_out.hpp"
 #include "io/spheres_csv.hpp"
 #include "lbm/schemes.hpp"
@@ -32,8 +31,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   dem::SimulationOptions so;
   so.time_step_fraction = sc.contact.time_step_fraction;
   so.gravity = sc.gravity.g;
-  const dem::RelaxCriteria crit{sc.relax.unbalanced_force_ratio, sc.relax.kinetic_ratio, sc.relax.max_steps,
-                                sc.relax.check_every};
+  const dem::RelaxCriteria crit = relax_criteria(sc.relax);
   dem::Grains grains;
   if (sc.grains_file) {
     const auto rows = io::read_spheres_csv(*sc.grains_file);
@@ -48,29 +46,11 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
     }
     progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, rows.size(), sc.grains_file->string());
   } else {
-    const dem::BetaGrading grading{sc.grains.d_min, sc.grains.d_max, sc.grains.beta_a, sc.grains.beta_b};
-    const auto d = dem::sample_diameters(grading, std::size_t(sc.grains.count), sc.grains.seed);
-    dem::ContactLaw dep = law;
-    dep.friction = sc.contact.deposition_friction;
-    dem::Simulation sim(dem::place_on_grid(d, sc.grains.density, sc.box.lx, sc.box.ly, sc.grains.seed),
-                        dem::Box{sc.box.lx, sc.box.ly}, dep, so);
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
                   sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
-    auto report = [&](long long steps, const dem::Equilibrium& e) {
-      progress.tick("  deposition step {:>9}  unbalanced {:.2e}  kinetic {:.2e}", steps, e.unbalanced_force_ratio,
-                    e.kinetic_ratio);
-    };
-    auto r = sim.relax(crit, report);
-    if (sc.contact.friction != sc.contact.deposition_friction) {
-      sim.set_friction(sc.contact.friction);
-      const auto r2 = sim.relax(crit, report);
-      r.steps += r2.steps;
-      r.converged = r2.converged;
-    }
-    if (!r.converged) Progress::warn("deposition did not reach equilibrium in relax.max_steps = {}", sc.relax.max_steps);
-    progress.line("  deposited in {} steps ({:.1f} s)", r.steps, sw.seconds());
-    const auto pos = sim.wrapped_positions();
-    for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], sim.grains().d[k], sc.grains.density);
+    const auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress);
+    const auto pos = dep.sim.wrapped_positions();
+    for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
   }
   pre.push_back({"deposition", sw.seconds(), peak_memory_mib()});
 

@@ -1,0 +1,74 @@
+#include "app/deposition.hpp"
+
+#include <cmath>
+
+#include "dem/placement.hpp"
+#include "dem/psd.hpp"
+
+namespace qs::app {
+
+io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); }
+
+dem::RelaxCriteria relax_criteria(const scene::RelaxSpec& r) {
+  return {r.unbalanced_force_ratio, r.kinetic_ratio, r.max_steps, r.check_every};
+}
+
+StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem::RelaxCriteria& c, Progress& progress) {
+  Stopwatch sw;
+  StageReport s;
+  s.name = name;
+  s.friction = sim.law().friction;
+  const double t0 = sim.time();
+  progress.line("{}: friction {:g}, dt {:.4g} s, tolerances {:g} (unbalanced), {:g} (kinetic)", name, s.friction,
+                sim.dt(), c.unbalanced_force_ratio, c.kinetic_ratio);
+  s.relax = sim.relax(c, [&](long long steps, const dem::Equilibrium& e) {
+    progress.tick("{}: step {}, t = {:.4g} s, unbalanced {:.3g}, kinetic {:.3g}, contacts {}", name, steps,
+                  sim.time() - t0, e.unbalanced_force_ratio, e.kinetic_ratio, e.contacts);
+  });
+  s.wall_s = sw.seconds();
+  s.simulated_s = sim.time() - t0;
+  s.memory_mib = peak_memory_mib();
+  progress.line("{}: {} after {} steps ({:.4g} s simulated, {:.3g} s wall), unbalanced {:.3g}, kinetic {:.3g}", name,
+                s.relax.converged ? "converged" : "NOT converged", s.relax.steps, s.simulated_s, s.wall_s,
+                s.relax.final.unbalanced_force_ratio, s.relax.final.kinetic_ratio);
+  if (!s.relax.converged)
+    Progress::warn("{}: equilibrium not reached in relax.max_steps = {}; results are of an unsettled sample", name,
+                   c.max_steps);
+  return s;
+}
+
+io::Json stage_json(const StageReport& s) {
+  return {{"name", s.name},
+          {"friction", s.friction},
+          {"steps", s.relax.steps},
+          {"simulated_time_s", s.simulated_s},
+          {"wall_time_s", s.wall_s},
+          {"peak_memory_mib", s.memory_mib},
+          {"converged", s.relax.converged},
+          {"unbalanced_force_ratio", finite_or_null(s.relax.final.unbalanced_force_ratio)},
+          {"kinetic_ratio", s.relax.final.kinetic_ratio}};
+}
+
+Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, const scene::ContactSpec& contact,
+                   const scene::RelaxSpec& relax, double gravity, Progress& progress,
+                   const std::function<void(const dem::Simulation&)>& on_placed) {
+  const dem::BetaGrading grading{grains.d_min, grains.d_max, grains.beta_a, grains.beta_b};
+  const auto diameters = dem::sample_diameters(grading, static_cast<std::size_t>(grains.count), grains.seed);
+  dem::ContactLaw law{contact.normal_stiffness, contact.damping, contact.tangential_viscosity, contact.deposition_friction};
+  dem::SimulationOptions so;
+  so.time_step_fraction = contact.time_step_fraction;
+  so.gravity = gravity;
+  Deposition d{dem::Simulation(dem::place_on_grid(diameters, grains.density, box.lx, box.ly, grains.seed),
+                               dem::Box{box.lx, box.ly}, law, so),
+               {}};
+  if (on_placed) on_placed(d.sim);
+  const dem::RelaxCriteria crit = relax_criteria(relax);
+  d.stages.push_back(relax_stage(d.sim, "deposition", crit, progress));
+  if (contact.friction != contact.deposition_friction) {
+    d.sim.set_friction(contact.friction);
+    d.stages.push_back(relax_stage(d.sim, "relax_with_friction", crit, progress));
+  }
+  return d;
+}
+
+}  // namespace qs::app
