@@ -79,28 +79,8 @@ TEST(Poiseuille, BgkConvergesAtSecondOrder) {
 // 0.003 dx in all. The bound 0.01/(nz - 1) is that offset with a factor 3 of margin; the scaling
 // is asserted too.
 TEST(Poiseuille, PressureDrivenMatchesParabola) {
-  const int H = 12;
-  const double tau = 1.0, nu = (tau - 0.5) / 3;
-  std::vector<double> err;
-  for (int nz : {9, 17}) {
-    for (double drho : {3e-5, 3e-4}) {
-      auto c = make_channel(H, nz, Face::pressure, "trt", tau);
-      c.solver->set_pressure_densities(1 + drho / 2, 1 - drho / 2);
-      c.solver->initialize(1 + drho / 2, 1 - drho / 2, {0, 0, 0});
-      ASSERT_TRUE(run_to_steady(*c.solver, tight()).converged);
-      const double G = drho / 3 / (nz - 1);
-      const double e = l2_error(profile(c, nz / 2), G, nu);
-      EXPECT_LT(e, 0.01 / (nz - 1)) << "nz " << nz << " drho " << drho;
-      if (drho == 3e-5) err.push_back(e);
-      // Zou-He holds the imposed density on its faces to round-off.
-      std::vector<double> rho, u;
-      c.solver->fields(rho, u);
-      for (int i = 0; i < H; ++i) {
-        EXPECT_NEAR(rho[std::size_t(c.topo->node_at(i, 0, 0))], 1 + drho / 2, 1e-14);
-        EXPECT_NEAR(rho[std::size_t(c.topo->node_at(i, 0, nz - 1))], 1 - drho / 2, 1e-14);
-      }
-    }
-  }
+  const auto err = check_pressure_channel("zou_he", 0.01, tight());
+  ASSERT_EQ(err.size(), 2u);
   // First order in 1/(nz - 1): doubling the intervals halves the error (within 15%).
   EXPECT_NEAR(err[0] / err[1], 2.0, 0.3);
 }
