@@ -8,6 +8,9 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+
+#include "dem/schemes/spring_dashpot_coulomb.hpp"
 
 namespace qs::dem {
 namespace {
@@ -20,6 +23,20 @@ double wrap(double v, double l) {
   v = std::fmod(v, l);
   return v < 0.0 ? v + l : (v >= l ? v - l : v);
 }
+
+// A contact's identity across Verlet rebuilds: the pair and j's image in unwrapped coordinates.
+struct ContactKey {
+  int i, j, sx, sy;
+  bool operator==(const ContactKey&) const = default;
+};
+struct ContactKeyHash {
+  std::size_t operator()(const ContactKey& k) const {
+    std::size_t h = static_cast<std::size_t>(k.i) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::size_t>(k.j) + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(static_cast<unsigned>(k.sx) << 16 ^ static_cast<unsigned>(k.sy)) + (h << 6) + (h >> 2);
+    return h;
+  }
+};
 }  // namespace
 
 Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions options)
@@ -35,6 +52,9 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
   if (!(law_.normal_stiffness > 0.0) || !(law_.damping >= 0.0 && law_.damping < 1.0) ||
       !(law_.tangential_viscosity >= 0.0) || !(law_.friction >= 0.0) || !(opt_.time_step_fraction > 0.0))
     throw std::invalid_argument("dem::Simulation: contact parameters out of range");
+  if (law_.scheme == ContactScheme::spring &&
+      (!(law_.tangential_stiffness_ratio > 0.0) || !(law_.tangential_damping_ratio() >= 0.0 && law_.tangential_damping_ratio() < 1.0)))
+    throw std::invalid_argument("dem::Simulation: tangential spring parameters out of range");
   for (std::size_t i = 0; i < n; ++i) {
     if (!(g_.d[i] > 0.0) || !(g_.m[i] > 0.0) || !(g_.inertia[i] > 0.0))
       throw std::invalid_argument("dem::Simulation: grain " + std::to_string(i) + " has no size or mass");
@@ -56,6 +76,8 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
   }
   disp_.assign(n, Vec3::Zero());
   since_build_.assign(n, Vec3::Zero());
+  image_.assign(n, {0, 0});
+  fspring_.assign(n, Vec3::Zero());
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
   acc_.assign(n, Vec3::Zero());
@@ -66,6 +88,17 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
   factive_.assign(n, 0);
   use_gravity();
   pairs_ = build_pairs(g_.x, g_.d, box_.lx, box_.ly, skin_);
+  spring_.assign(pairs_.size(), Vec3::Zero());
+}
+
+void Simulation::set_law(const ContactLaw& law) {
+  if (law.scheme != law_.scheme) {  // another law's history means nothing to this one
+    std::fill(spring_.begin(), spring_.end(), Vec3::Zero());
+    std::fill(fspring_.begin(), fspring_.end(), Vec3::Zero());
+  }
+  law_ = law;
+  forces_valid_ = false;
+  history_pending_ = false;
 }
 
 void Simulation::set_body_forces(std::vector<Vec3> forces) {
@@ -93,34 +126,42 @@ void Simulation::rebuild_if_needed() {
   double m2 = 0.0;
   for (const auto& d : since_build_) m2 = std::max(m2, d.squaredNorm());
   if (4.0 * m2 <= skin_ * skin_) return;  // max displacement <= skin / 2
-  for (auto& p : g_.x) {
-    p.x() = wrap(p.x(), box_.lx);
-    p.y() = wrap(p.y(), box_.ly);
+  auto key = [&](const Pair& p) {
+    return ContactKey{p.i, p.j, p.sx + image_[p.i][0] - image_[p.j][0], p.sy + image_[p.i][1] - image_[p.j][1]};
+  };
+  std::unordered_map<ContactKey, Vec3, ContactKeyHash> history;  // the open contacts' entries
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (spring_[k] != Vec3::Zero()) history.emplace(key(pairs_[k]), spring_[k]);
+  for (std::size_t i = 0; i < g_.size(); ++i) {
+    Vec3& p = g_.x[i];
+    const double x0 = p.x(), y0 = p.y();
+    p.x() = wrap(x0, box_.lx);
+    p.y() = wrap(y0, box_.ly);
+    image_[i][0] += static_cast<int>(std::lround((x0 - p.x()) / box_.lx));
+    image_[i][1] += static_cast<int>(std::lround((y0 - p.y()) / box_.ly));
   }
   pairs_ = build_pairs(g_.x, g_.d, box_.lx, box_.ly, skin_);
+  spring_.assign(pairs_.size(), Vec3::Zero());
+  if (!history.empty()) {
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      const auto it = history.find(key(pairs_[k]));
+      if (it != history.end()) spring_[k] = it->second;
+    }
+  }
   since_build_.assign(g_.size(), Vec3::Zero());
 }
 
-void Simulation::compute_forces() const {
+template <ContactScheme S>
+void Simulation::contact_sweep() const {
+  constexpr bool kSpring = S == ContactScheme::spring;
   const long long np = static_cast<long long>(pairs_.size());
   const long long n = static_cast<long long>(g_.size());
-  pf_.resize(pairs_.size());
-  pti_.resize(pairs_.size());
-  ptj_.resize(pairs_.size());
-  pnormal_.resize(pairs_.size());
-  pactive_.resize(pairs_.size());
   const double lx = box_.lx, ly = box_.ly, dt = dt_;
   const ContactLaw law = law_;
-  // Velocities at time t for the velocity-dependent terms: v(t - dt/2) + (dt/2) a(t - dt), a
-  // second-order prediction. Using the stored half-step velocity itself would lag the dashpot by
-  // dt/2, a first-order error of about alpha * omega * dt in the restitution coefficient (8% at
-  // alpha = 0.5 and dt = t_c / 20).
-  vp_.resize(g_.size());
-  wp_.resize(g_.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
-  for (long long i = 0; i < n; ++i) {
-    vp_[i] = g_.v[i] + (0.5 * dt) * acc_[i];
-    wp_[i] = g_.w[i] + (0.5 * dt) * ang_acc_[i];
+  if constexpr (kSpring) {
+    pspring_.resize(pairs_.size());
+    ffspring_.resize(g_.size());
+    history_pending_ = true;
   }
 
 #pragma omp parallel for schedule(static) if (np >= kParallelMinPairs)
@@ -132,6 +173,7 @@ void Simulation::compute_forces() const {
     const double gap = dist - (ri + rj);
     if (!(gap < 0.0) || !(dist > 0.0)) {
       pactive_[k] = 0;
+      if constexpr (kSpring) pspring_[k] = Vec3::Zero();  // the contact opened: its history goes
       continue;
     }
     const Vec3 nrm = l / dist;
@@ -139,8 +181,20 @@ void Simulation::compute_forces() const {
     const Vec3 vc = vrel - (ri * wp_[p.i] + rj * wp_[p.j]).cross(nrm);
     const Vec3 vt = vc - vc.dot(nrm) * nrm;
     const double mi = g_.m[p.i], mj = g_.m[p.j];
-    const ContactForce c = linear_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, mi * mj / (mi + mj),
-                                                  1.0 / (inv_sliding_mass_[p.i] + inv_sliding_mass_[p.j]), dt);
+    ContactForce c;
+    if constexpr (kSpring) {
+      // The spring's increment uses the half-step velocities that moved the grains since the last
+      // evaluation: it is the contact point's tangential displacement, exactly.
+      const Vec3 vh = g_.v[p.i] - g_.v[p.j] - (ri * g_.w[p.i] + rj * g_.w[p.j]).cross(nrm);
+      const Vec3 slip = dt * (vh - vh.dot(nrm) * nrm);
+      const double twist = 0.5 * dt * (g_.w[p.i] + g_.w[p.j]).dot(nrm);
+      Vec3 spring = spring_[k];
+      c = spring_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, slip, twist, mi * mj / (mi + mj), spring);
+      pspring_[k] = spring;
+    } else {
+      c = linear_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, mi * mj / (mi + mj),
+                                 1.0 / (inv_sliding_mass_[p.i] + inv_sliding_mass_[p.j]), dt);
+    }
     const Vec3 nxf = nrm.cross(c.force);
     pf_[k] = c.force;
     pti_[k] = -ri * nxf;
@@ -155,17 +209,52 @@ void Simulation::compute_forces() const {
     const double gap = g_.x[i].z() - r;
     if (!(gap < 0.0)) {
       factive_[i] = 0;
+      if constexpr (kSpring) ffspring_[i] = Vec3::Zero();
       continue;
     }
     const Vec3 nrm(0.0, 0.0, 1.0);
     const Vec3 vc = vp_[i] - r * wp_[i].cross(nrm);
     const Vec3 vt(vc.x(), vc.y(), 0.0);
-    const ContactForce c =
-        linear_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
+    ContactForce c;
+    if constexpr (kSpring) {
+      const Vec3 vh = g_.v[i] - r * g_.w[i].cross(nrm);
+      const Vec3 slip(dt * vh.x(), dt * vh.y(), 0.0);
+      Vec3 spring = fspring_[i];
+      c = spring_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, slip, 0.5 * dt * g_.w[i].z(), g_.m[i], spring);
+      ffspring_[i] = spring;
+    } else {
+      c = linear_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
+    }
     ff_[i] = c.force;
     ftf_[i] = -r * nrm.cross(c.force);
     fnormal_[i] = c.normal;
     factive_[i] = 1;
+  }
+}
+
+void Simulation::compute_forces() const {
+  const long long n = static_cast<long long>(g_.size());
+  const double lx = box_.lx, ly = box_.ly, dt = dt_;
+  pf_.resize(pairs_.size());
+  pti_.resize(pairs_.size());
+  ptj_.resize(pairs_.size());
+  pnormal_.resize(pairs_.size());
+  pactive_.resize(pairs_.size());
+  // Velocities at time t for the velocity-dependent terms: v(t - dt/2) + (dt/2) a(t - dt), a
+  // second-order prediction. Using the stored half-step velocity itself would lag the dashpot by
+  // dt/2, a first-order error of about alpha * omega * dt in the restitution coefficient (8% at
+  // alpha = 0.5 and dt = t_c / 20).
+  vp_.resize(g_.size());
+  wp_.resize(g_.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
+  for (long long i = 0; i < n; ++i) {
+    vp_[i] = g_.v[i] + (0.5 * dt) * acc_[i];
+    wp_[i] = g_.w[i] + (0.5 * dt) * ang_acc_[i];
+  }
+  // One dispatch per evaluation, none per contact.
+  switch (law_.scheme) {
+    case ContactScheme::paper: contact_sweep<ContactScheme::paper>(); break;
+    case ContactScheme::spring: contact_sweep<ContactScheme::spring>(); break;
   }
 
   // Serial sums in a fixed order: bit-identical for any thread count.
@@ -205,6 +294,11 @@ void Simulation::step() {
     g_.x[i] += dx;
     disp_[i] += dx;
     since_build_[i] += dx;
+  }
+  if (history_pending_) {  // the forces just used came with this history: it is now the state's
+    spring_.swap(pspring_);
+    fspring_.swap(ffspring_);
+    history_pending_ = false;
   }
   time_ += dt_;
   ++steps_;

@@ -1,13 +1,23 @@
 #pragma once
-// The DEM simulation: grains in a column periodic in x and y above a flat floor at z = 0, the
-// paper's contact law (schemes/linear_dashpot_coulomb.hpp) between grains and with the floor,
+// The DEM simulation: grains in a column periodic in x and y above a flat floor at z = 0, a
+// contact law between grains and with the floor (ContactLaw::scheme: the paper's,
+// schemes/linear_dashpot_coulomb.hpp, or the Cundall-Strack spring, schemes/spring_dashpot_coulomb.hpp),
 // leapfrog integration, linked-cell Verlet lists. SI units throughout; gravity along -z.
+//
+// Contact history (the spring scheme's elastic tangential displacement): one entry per contact,
+// keyed by the grain pair and its periodic image in unwrapped coordinates (so a grain crossing a
+// periodic side keeps its contacts), or by the grain for the floor; created when the overlap
+// opens, dropped when it closes. It is kept in the Verlet list's per-pair slots and re-keyed
+// through a hash map when the list is rebuilt. A force evaluation writes a trial history that
+// step() commits, so re-evaluating the same state (after set_law, set_body_forces, a query) gives
+// the same forces. The paper scheme neither reads nor writes it.
 //
 // Time step: dt = time_step_fraction * t_c, t_c = pi sqrt(m_red,min / k_n) the duration of an
 // undamped contact between the two lightest grains (the shortest contact period in the sample).
 //
 // Determinism: forces are computed per pair in parallel (OpenMP) into per-pair slots, then summed
 // per grain serially in pair order, so results are bit-identical for any thread count.
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -15,6 +25,7 @@
 #include "core/types.hpp"
 #include "dem/grains.hpp"
 #include "dem/neighbours.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/schemes/linear_dashpot_coulomb.hpp"
 #include "dem/stress.hpp"
 
@@ -65,7 +76,7 @@ class Simulation {
   double gravity() const { return opt_.gravity; }
 
   void set_friction(double mu) { law_.friction = mu; forces_valid_ = false; }
-  void set_law(const ContactLaw& law) { law_ = law; forces_valid_ = false; }
+  void set_law(const ContactLaw& law);  // a change of scheme clears the contact history
 
   // The total non-contact force per grain (N), replacing the default m g along -z. The coupling
   // passes submerged weight plus hydrodynamic forces here. Size must match the grain count.
@@ -104,6 +115,8 @@ class Simulation {
 
  private:
   void compute_forces() const;
+  template <ContactScheme S>
+  void contact_sweep() const;  // per-pair and per-floor forces into the slots, one scheme
   void rebuild_if_needed();
 
   Grains g_;
@@ -117,6 +130,8 @@ class Simulation {
   std::vector<Vec3> disp_;        // since reference
   std::vector<Vec3> since_build_;  // displacement since the last neighbour build
   std::vector<Vec3> acc_, ang_acc_;  // accelerations of the last step (for the velocity prediction)
+  std::vector<std::array<int, 2>> image_;  // periodic sides crossed per grain (x, y): unwrapped = x + image L
+  std::vector<Vec3> spring_, fspring_;     // committed contact history per pair slot and per grain (floor)
 
   // Caches derived from the state (mutable: recomputed on demand by const queries).
   std::vector<double> inv_sliding_mass_;  // 1/m + r^2/I per grain
@@ -129,6 +144,8 @@ class Simulation {
   mutable std::vector<Vec3> ff_, ftf_;           // per-grain floor force and torque
   mutable std::vector<double> pnormal_, fnormal_;
   mutable std::vector<unsigned char> pactive_, factive_;
+  mutable std::vector<Vec3> pspring_, ffspring_;  // trial history of the last evaluation (step() commits it)
+  mutable bool history_pending_ = false;
 };
 
 }  // namespace qs::dem

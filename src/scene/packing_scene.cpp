@@ -35,7 +35,22 @@ ContactSpec read_contact(const Reader& r) {
   c.friction = r.number("contact.friction", c.friction, "", Range::non_negative());
   c.deposition_friction = r.number("contact.deposition_friction", c.deposition_friction, "", Range::non_negative());
   c.time_step_fraction = r.number("contact.time_step_fraction", c.time_step_fraction, "", {0.0, 0.5, true, false});
+  c.scheme = r.choice("contact.scheme", contact_scheme_names(), c.scheme);
+  c.tangential_damping = c.damping;
+  if (c.scheme == "spring") {
+    c.tangential_stiffness_ratio =
+        r.number("contact.tangential_stiffness_ratio", c.tangential_stiffness_ratio, "", Range::positive());
+    c.tangential_damping = r.number("contact.tangential_damping", c.damping, "", Range::half_open(0.0, 1.0));
+  } else {
+    for (const char* key : {"contact.tangential_stiffness_ratio", "contact.tangential_damping"})
+      if (r.has(key)) r.fail(key, fmt::format("is used only by contact.scheme = \"spring\" (this scene's is \"{}\")", c.scheme));
+  }
   return c;
+}
+
+const std::vector<std::string>& contact_scheme_names() {
+  static const std::vector<std::string> names{"paper", "spring"};
+  return names;
 }
 
 RelaxSpec read_relax(const Reader& r) {

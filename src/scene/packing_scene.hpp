@@ -4,6 +4,7 @@
 // Defaults (used when a key is absent) are those of the paper's sample and are documented per key.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene/common.hpp"
 #include "scene/reader.hpp"
@@ -34,7 +35,15 @@ struct ContactSpec {
   double friction = 0.3;              // contact.friction, mu >= 0 (after deposition)
   double deposition_friction = 0.0;   // contact.deposition_friction, mu while depositing (0: a dense sample)
   double time_step_fraction = 0.05;   // contact.time_step_fraction, dt / t_c, in (0, 0.5]
+  // contact.scheme: "paper" (default; the 2009 law, Coulomb friction regularized by the viscosity
+  // above, no tangential spring: it cannot hold a static friction force) or "spring" (Cundall-Strack
+  // tangential spring with dashpot and Coulomb slider, YADE's ViscElMat law; see dem/schemes/).
+  std::string scheme = "paper";
+  double tangential_stiffness_ratio = 2.0 / 7.0;  // contact.tangential_stiffness_ratio, k_s / k_n > 0 ("spring" only)
+  double tangential_damping = 0.5;    // contact.tangential_damping, alpha_t in [0, 1) ("spring" only; default contact.damping)
 };
+// The accepted values of contact.scheme (dem::kContactSchemes spells the same; a test checks).
+const std::vector<std::string>& contact_scheme_names();
 ContactSpec read_contact(const Reader& r);
 
 struct RelaxSpec {

@@ -37,23 +37,11 @@
 #include <cmath>
 
 #include "core/types.hpp"
+#include "dem/contact_law.hpp"
 
 namespace qs::dem {
 
 inline constexpr double kEtaCapFraction = 1.0 / 16.0;
-
-struct ContactLaw {
-  double normal_stiffness = 1.0e4;    // k_n, N/m
-  double damping = 0.5;               // alpha in [0, 1)
-  double tangential_viscosity = 1.0;  // eta, N s/m
-  double friction = 0.3;              // mu
-};
-
-struct ContactForce {
-  Vec3 force;       // on i, N
-  double normal;    // signed normal magnitude N . n, N (> 0 repulsive)
-  bool sliding;     // on the Coulomb branch
-};
 
 // gap < 0 assumed (the caller tests for contact). gap_rate = d(delta)/dt = (v_i - v_j) . n.
 inline ContactForce linear_dashpot_coulomb(const ContactLaw& p, double gap, double gap_rate, const Vec3& n,

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
+#include "dem/contact_law.hpp"
 #include "scene/packing_scene.hpp"
 
 using qs::scene::Reader;
@@ -60,4 +63,44 @@ TEST(PackingScene, BadInputNamesTheKeyOnOneLine) {
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
   EXPECT_EQ(error_of(""), "");
+}
+
+TEST(PackingScene, ContactSchemeNamesAndKeys) {
+  // The scene's names are dem's (scene/ cannot include dem/, so the list is spelled twice).
+  std::vector<std::string> dem_names;
+  for (const auto& [name, scheme] : qs::dem::kContactSchemes) {
+    dem_names.emplace_back(name);
+    EXPECT_EQ(qs::dem::contact_scheme(name), scheme);
+  }
+  EXPECT_EQ(qs::scene::contact_scheme_names(), dem_names);
+  EXPECT_THROW((void)qs::dem::contact_scheme("hertz"), std::invalid_argument);
+
+  const std::string unknown = error_of("contact.scheme=\"hertz\"");
+  for (const char* part : {"contact.scheme", "hertz", "paper", "spring"})
+    EXPECT_NE(unknown.find(part), std::string::npos) << unknown;
+  // Spring-only keys under the paper scheme are refused (they would do nothing).
+  EXPECT_NE(error_of("contact.tangential_stiffness_ratio=0.3").find("contact.tangential_stiffness_ratio"),
+            std::string::npos);
+  EXPECT_NE(error_of("contact.tangential_damping=0.3").find("contact.scheme"), std::string::npos);
+
+  auto r = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\ndamping = 0.3\n", "t.toml");
+  (void)qs::scene::read_kind(r);
+  auto s = qs::scene::read_packing_scene(r);
+  r.finish();
+  EXPECT_EQ(s.contact.scheme, "spring");
+  EXPECT_EQ(s.contact.tangential_damping, 0.3);  // defaults to the normal damping ratio
+  EXPECT_NEAR(s.contact.tangential_stiffness_ratio, 2.0 / 7.0, 1e-16);
+  r = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\ntangential_stiffness_ratio = 0.5\n"
+                                  "tangential_damping = 0.1\n", "t.toml");
+  (void)qs::scene::read_kind(r);
+  s = qs::scene::read_packing_scene(r);
+  r.finish();
+  EXPECT_EQ(s.contact.tangential_stiffness_ratio, 0.5);
+  EXPECT_EQ(s.contact.tangential_damping, 0.1);
+  EXPECT_EQ(error_of("contact.scheme=\"spring\""), "");
+  for (const char* bad : {"contact.tangential_stiffness_ratio=0", "contact.tangential_damping=1.0"}) {
+    auto rr = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\n", "t.toml");
+    rr.apply_override(bad);
+    EXPECT_THROW((void)qs::scene::read_packing_scene(rr), qs::InputError) << bad;
+  }
 }
