@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "geometry/connectivity.hpp"
 
 namespace qs::app {
 
@@ -24,7 +25,8 @@ double warn_if_high_mach(const std::string& scene, const MachGuardInput& in) {
   if (ma > 0.1)
     Progress::warn(
         "{}: expected Mach number {:.2f} (peak velocity {:.3g} lattice units, from the {} scale of the drive) exceeds "
-        "0.1: the compressibility error grows as Ma^2, about {:.0f}% here (1% at Ma = 0.1), and above Ma ~ 0.3 the run "
+        "0.1: the compressibility error grows as Ma^2, up to about {:.0f}% here (measured at Ma = 0.1: 0.65% in the "
+        "profile of a pressure-driven channel 4 widths long, 0.12% in the sc-array drag), and above Ma ~ 0.3 the run "
         "may diverge; lower drive.pressure_drop / drive.body_force, or raise lattice.tau (same SI physics, smaller "
         "lattice velocity)",
         scene, ma, u, in.channel ? "Poiseuille" : "Kozeny-Carman", 100 * ma * ma);
@@ -34,6 +36,12 @@ double warn_if_high_mach(const std::string& scene, const MachGuardInput& in) {
 void warn_if_underresolved(const std::string& scene, double n, const std::string& solid_boundary,
                            const std::string& key) {
   if (n >= 6) return;
+  if (n < 3)
+    throw InputError(fmt::format(
+        "{}: the smallest grain has {:.2g} nodes per diameter: under 3 a grain is 1 to 8 lattice nodes and the "
+        "measured sc-array drag is off by -29% (2.5 nodes) to -84% (1.9 nodes); give {} >= 3 (6 or more for errors "
+        "under ~7%)",
+        scene, n, key));
   // Measured sc-array drag errors against Zick & Homsy at c = 0.125 (validation/, sc_drag_c0125).
   const char* measured = solid_boundary == "bouzidi"
                              ? "bouzidi gives -6.7% at 8, -2.4% at 12, -0.6% at 16 nodes"
@@ -49,6 +57,26 @@ void refuse_zero_drive(const std::string& scene, double drive_si, const std::str
     throw InputError(fmt::format("{}: {} = 0: with no drive the fluid stays at rest and permeability and drag are 0/0; "
                                  "give {} > 0",
                                  scene, key, key));
+}
+
+void refuse_no_fluid_path(const std::string& scene, const std::vector<int32_t>& solid, const geometry::Grid& g,
+                          const std::array<bool, 3>& periodic, int axis) {
+  const auto p = geometry::fluid_path(solid, g.nx, g.ny, g.nz, periodic, axis);
+  if (p.connected) return;
+  const char ax = "xyz"[axis];
+  const double pos = g.origin[axis] + (p.tightest_layer + 0.5) * g.dx;
+  const std::string where =
+      periodic[std::size_t(axis)]
+          ? fmt::format("no fluid path winds around the periodic {} axis", ax)
+          : fmt::format("the fluid reached from the {} = 0 face stops before layer {} of {}", ax, p.first_closed_layer,
+                        axis == 0 ? g.nx : axis == 1 ? g.ny : g.nz);
+  throw InputError(fmt::format(
+      "{}: no fluid path along {} between the driven faces: {}; the tightest layer is {} = {:.4g} m (layer {}), "
+      "{} of its {} nodes fluid. The flow would be zero, the permeability 0 and the drag 0/0. Open the pores there "
+      "(move or shrink the grains in geometry.file, or enlarge geometry.box), or, if grains only touch there, raise "
+      "the resolution (geometry.nodes_per_d_min / nodes_per_diameter): a staircase surface closes throats narrower "
+      "than about one node",
+      scene, ax, where, ax, pos, p.tightest_layer, p.tightest_fluid, p.layer_cells));
 }
 
 }  // namespace qs::app
