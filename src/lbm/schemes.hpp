@@ -2,6 +2,11 @@
 // The scheme registry. Adding a scheme = its one header in collision/ or boundary/ plus one
 // entry in the matching list below; the solver factory, `quicksand schemes`, the scene check and
 // the validation matrix all read these lists.
+//
+// A scheme kept outside src/ (a test's, an experiment's) needs no edit here: compile solver.cpp and
+// the app with -DQS_EXTRA_SCHEMES="path/to/file.hpp"; that file defines qs::lbm::ExtraSchemes
+// (derive from NoExtraSchemes, override the lists it adds to) and its types are appended to the
+// lists below. tests/unit/lbm/extra_scheme/ builds a quicksand this way.
 #include <string>
 #include <vector>
 
@@ -19,9 +24,37 @@ namespace qs::lbm {
 template <class... T>
 struct TypeList {};
 
-using Collisions = TypeList<collision::Bgk, collision::Trt, collision::Mrt>;
-using SolidBoundaries = TypeList<boundary::HalfwayBounceBack, boundary::Bouzidi>;
-using PressureBoundaries = TypeList<boundary::ZouHe, boundary::Regularized>;
+template <class A, class B>
+struct Concat;
+template <class... A, class... B>
+struct Concat<TypeList<A...>, TypeList<B...>> {
+  using type = TypeList<A..., B...>;
+};
+
+struct NoExtraSchemes {
+  using collisions = TypeList<>;
+  using solid_boundaries = TypeList<>;
+  using pressure_boundaries = TypeList<>;
+};
+
+}  // namespace qs::lbm
+
+#ifdef QS_EXTRA_SCHEMES
+#include QS_EXTRA_SCHEMES
+#else
+namespace qs::lbm {
+using ExtraSchemes = NoExtraSchemes;
+}
+#endif
+
+namespace qs::lbm {
+
+using Collisions =
+    Concat<TypeList<collision::Bgk, collision::Trt, collision::Mrt>, ExtraSchemes::collisions>::type;
+using SolidBoundaries =
+    Concat<TypeList<boundary::HalfwayBounceBack, boundary::Bouzidi>, ExtraSchemes::solid_boundaries>::type;
+using PressureBoundaries =
+    Concat<TypeList<boundary::ZouHe, boundary::Regularized>, ExtraSchemes::pressure_boundaries>::type;
 
 template <class... T>
 std::vector<SchemeInfo> infos(TypeList<T...>) {

@@ -1,1 +1,23 @@
 qs_add_test(test_lbm SOURCES test_poiseuille.cpp test_conservation.cpp test_mrt.cpp test_regularized.cpp LIBS qs_lbm)
+# Issue 7 stability extremes at the lattice level (one-node throat).
+qs_add_test(test_lbm_extremes SOURCES test_throat.cpp LIBS qs_lbm)
+
+# A quicksand with one test-only scheme defined in one file (extra_scheme/test_bounce_back.hpp),
+# registered through lbm/schemes.hpp's QS_EXTRA_SCHEMES hook and no edit to any list. Only the
+# sources that read the registry (solver.cpp, which instantiates the kernels, and the app, which
+# prints and checks the names) are compiled again with the hook; their object files take
+# precedence over qs_lbm's solver.cpp.o at link time. The app's sources, definitions and libraries
+# are read from the quicksand target, so this stays in step with src/app/CMakeLists.txt.
+get_target_property(_qs_app_src quicksand SOURCES)
+get_target_property(_qs_app_dir quicksand SOURCE_DIR)
+get_target_property(_qs_app_libs quicksand LINK_LIBRARIES)
+get_target_property(_qs_app_defs quicksand COMPILE_DEFINITIONS)
+list(TRANSFORM _qs_app_src PREPEND ${_qs_app_dir}/)
+add_executable(quicksand_extra_scheme ${_qs_app_src} ${PROJECT_SOURCE_DIR}/src/lbm/solver.cpp)
+target_link_libraries(quicksand_extra_scheme PRIVATE ${_qs_app_libs})
+target_compile_definitions(quicksand_extra_scheme PRIVATE ${_qs_app_defs}
+  QS_EXTRA_SCHEMES="${CMAKE_CURRENT_SOURCE_DIR}/extra_scheme/test_bounce_back.hpp")
+add_test(NAME lbm_extra_scheme_registry
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/extra_scheme/check_extra_scheme.py
+          $<TARGET_FILE:quicksand_extra_scheme> $<TARGET_FILE:quicksand>)
+set_tests_properties(lbm_extra_scheme_registry PROPERTIES TIMEOUT 300)
