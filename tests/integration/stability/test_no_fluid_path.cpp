@@ -118,3 +118,15 @@ TEST(NoFluidPath, PeriodicAxisNeedsAWindingPath) {
   EXPECT_FALSE(p.connected);
   EXPECT_EQ(p.first_closed_layer, 0);
 }
+
+// The pending command-line case of run_stability.py (16 grains of 0.8 mm at pitch 0.5 mm spanning
+// a 2 x 2 x 3 mm box at z = 1.5 mm, 8 nodes per d): refused with pressure faces and with a
+// periodic body force alike, so the guard is ready for run_flow.cpp to call.
+TEST(NoFluidPath, TheCommandLineBlockedBoxIsRefused) {
+  const Grid g = grid(20, 20, 30, 1e-4);
+  const auto solid = geometry::voxelize(sphere_layer(g, 0.5e-3, 0.8e-3, 1.5e-3), g);
+  EXPECT_THROW(app::refuse_no_fluid_path("blocked", solid, g, kPressureZ), InputError);
+  EXPECT_THROW(app::refuse_no_fluid_path("blocked", solid, g, kPeriodic), InputError);
+  // Along x the layer is no obstacle.
+  EXPECT_NO_THROW(app::refuse_no_fluid_path("blocked", solid, g, kPeriodic, 0));
+}
