@@ -20,8 +20,8 @@
 // then given back its length (a rigid rotation: the frame's turning stores no energy).
 //
 // The history s lives per contact (grain pair with its periodic image, or grain and floor): it is
-// created at zero when the overlap opens (and takes that step's increment, as YADE does) and
-// dropped when the gap closes. Simulation keeps it; this file only updates it.
+// created at zero when the grains first overlap (and takes that step's increment, as YADE does)
+// and dropped when they separate. Simulation keeps it; this file only updates it.
 //
 // What is exact, and what is not: the law is YADE's, term by term, including its two choices
 // that differ from linear_dashpot_coulomb.hpp: the normal force is clipped at zero (no attraction
