@@ -6,8 +6,8 @@
 //
 // Contact history (the spring scheme's elastic tangential displacement): one entry per contact,
 // keyed by the grain pair and its periodic image in unwrapped coordinates (so a grain crossing a
-// periodic side keeps its contacts), or by the grain for the floor; created when the overlap
-// opens, dropped when it closes. It is kept in the Verlet list's per-pair slots and re-keyed
+// periodic side keeps its contacts), or by the grain for the floor; created when the grains
+// first overlap, dropped when they separate. It is kept in the Verlet list's per-pair slots and re-keyed
 // through a hash map when the list is rebuilt. A force evaluation writes a trial history that
 // step() commits, so re-evaluating the same state (after set_law, set_body_forces, a query) gives
 // the same forces. The paper scheme neither reads nor writes it.
