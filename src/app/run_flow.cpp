@@ -113,6 +113,10 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
       if (domain.solid[c] >= 0 && (k == 0 || k + 1 == std::size_t(grid.nz)))
         reader.fail("geometry.box", "spheres reach the pressure faces z = 0 or z = lz: leave fluid layers above and below");
     }
+  // A solid layer spanning the box leaves no path from inlet to outlet: refuse it before the run
+  // (otherwise the solver would report a meaningless near-zero permeability after max_steps).
+  refuse_no_fluid_path(sc.name, domain.solid, grid,
+                       {fx == lbm::Face::periodic, fy == lbm::Face::periodic, fz == lbm::Face::periodic});
   std::unique_ptr<lbm::Topology> topo_ptr;
   try {
     topo_ptr = std::make_unique<lbm::Topology>(domain);

@@ -119,7 +119,10 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
       {"rule", "eta_eff = min(eta, cap_fraction * m_t / dt), m_t the sliding mass of the contact point "
                "(1/m_t = sum 1/m + r^2/I): the explicit viscous branch can remove at most cap_fraction of the "
                "sliding velocity per step"}};
-  j["contact"] = {{"normal_stiffness", sc.contact.normal_stiffness},
+  j["contact"] = {{"scheme", sc.contact.scheme},
+                  {"tangential_stiffness_ratio", sc.contact.tangential_stiffness_ratio},
+                  {"tangential_damping", sc.contact.tangential_damping},
+                  {"normal_stiffness", sc.contact.normal_stiffness},
                   {"damping", sc.contact.damping},
                   {"restitution", std::exp(-M_PI * sc.contact.damping / std::sqrt(1.0 - sc.contact.damping * sc.contact.damping))},
                   {"tangential_viscosity", sc.contact.tangential_viscosity},

@@ -27,7 +27,8 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
 
   // ---- the packing
   Stopwatch sw;
-  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction};
+  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction,
+                    dem::contact_scheme(sc.contact.scheme), sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
   dem::SimulationOptions so;
   so.time_step_fraction = sc.contact.time_step_fraction;
   so.gravity = sc.gravity.g;

@@ -3,10 +3,7 @@
 this script bounds, or stops early (exit 2: bad input, 3: divergence) with a message naming the
 parameter to change. Never a silent wrong number.
 
-usage: run_stability.py QUICKSAND [--slow] [--pending]
-
---pending adds the cases that wait for a call in a file this suite does not own (the box with no
-fluid path needs app::refuse_no_fluid_path called from run_flow.cpp; see PENDING below).
+usage: run_stability.py QUICKSAND [--slow]
 """
 import csv
 import json
@@ -322,17 +319,15 @@ def main():
                                                   ("pressure", thp, {"geometry.nodes_per_d_min": 8})], judge_throat):
         report("one_node_throat", ok, text)
 
-    # ---- PENDING: a solid layer of overlapping grains spans the box between the pressure faces.
-    # Today (run_flow.cpp does not call the guard) it runs 20 000 steps and reports a permeability
-    # of -4e-20 m^2 with a not-converged warning: a silent wrong number. With
-    # app::refuse_no_fluid_path(sc.name, domain.solid, grid, {fx == periodic, fy == periodic,
-    # fz == periodic}) after sphere_domain(), it must stop with exit 2 naming the layer and keys.
-    if "--pending" in args:
+    # ---- A solid layer of overlapping grains spans the box between the pressure faces. Without
+    # the guard (app::refuse_no_fluid_path, called by run_flow.cpp) it ran 20 000 steps and
+    # reported a permeability of -4e-20 m^2: it must stop with exit 2 naming the layer and keys.
+    if True:
         sp = [((i + 0.5) * 0.5e-3, (j + 0.5) * 0.5e-3, 1.5e-3, 0.8e-3) for i in range(4) for j in range(4)]
         blocked = write_packing(tmp, "blocked", sp, (2e-3, 2e-3, 3e-3), "pressure_drop = 1.0e-3")
         rc, err, res = run(binary, blocked, {"geometry.nodes_per_d_min": 8, "run.max_steps": 2000}, os.path.join(tmp, "blocked"))
         ok, text = expect_exit(2, "no fluid path", "geometry.file")(rc, err, res)
-        report("no_fluid_path (pending)", ok, text)
+        report("no_fluid_path", ok, text)
     return 0 if all(r[1] for r in results) else 1
 
 
