@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "dem/placement.hpp"
 #include "dem/psd.hpp"
 
@@ -49,6 +52,21 @@ io::Json stage_json(const StageReport& s) {
           {"kinetic_ratio", s.relax.final.kinetic_ratio}};
 }
 
+namespace {
+dem::Grains place(const scene::GrainsSpec& grains, const std::vector<double>& diameters, const scene::BoxSpec& box) {
+  if (grains.placement == "grid") return dem::place_on_grid(diameters, grains.density, box.lx, box.ly, grains.seed);
+  dem::CloudPlacement cp;
+  cp.solid_fraction = grains.cloud_solid_fraction;
+  try {
+    return dem::place_in_cloud(diameters, grains.density, box.lx, box.ly, grains.seed, cp);
+  } catch (const dem::CloudPlacementError& e) {
+    throw InputError(fmt::format("grains.cloud_solid_fraction = {:g}: too dense for a random cloud ({}); lower it "
+                                 "(deposit.py uses 0.25)",
+                                 grains.cloud_solid_fraction, e.what()));
+  }
+}
+}  // namespace
+
 Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, const scene::ContactSpec& contact,
                    const scene::RelaxSpec& relax, double gravity, Progress& progress,
                    const std::function<void(const dem::Simulation&)>& on_placed) {
@@ -59,9 +77,7 @@ Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, c
   dem::SimulationOptions so;
   so.time_step_fraction = contact.time_step_fraction;
   so.gravity = gravity;
-  Deposition d{dem::Simulation(dem::place_on_grid(diameters, grains.density, box.lx, box.ly, grains.seed),
-                               dem::Box{box.lx, box.ly}, law, so),
-               {}};
+  Deposition d{dem::Simulation(place(grains, diameters, box), dem::Box{box.lx, box.ly}, law, so), {}};
   if (on_placed) on_placed(d.sim);
   const dem::RelaxCriteria crit = relax_criteria(relax);
   d.stages.push_back(relax_stage(d.sim, "deposition", crit, progress));

@@ -1,7 +1,8 @@
 #pragma once
 // The deposition sequence shared by the packing and quick-condition drivers: sample the grading,
-// place the grains dilute on a grid, deposit under gravity with contact.deposition_friction, then
-// switch to contact.friction and relax again (when the two differ).
+// place the grains (grains.placement: a dilute grid, or a random cloud; a cloud too dense to place
+// is an InputError naming grains.cloud_solid_fraction), deposit under gravity with
+// contact.deposition_friction, then switch to contact.friction and relax again (when the two differ).
 #include <functional>
 #include <string>
 #include <vector>

@@ -15,7 +15,22 @@ GrainsSpec read_grains(const Reader& r) {
   g.beta_b = r.number("grains.beta_b", g.beta_b, "", Range::positive());
   g.density = r.number("grains.density", g.density, "kg/m^3", Range::positive());
   g.seed = static_cast<std::uint64_t>(r.integer("grains.seed", 1, Range::closed(0, 9.0e18)));
+  g.placement = r.choice("grains.placement", placement_names(), g.placement);
+  if (g.placement == "cloud") {
+    // No random packing is denser than random close packing (0.64); random sequential addition
+    // jams well below it (near 0.38 for equal spheres), which the placement itself reports.
+    g.cloud_solid_fraction =
+        r.number("grains.cloud_solid_fraction", g.cloud_solid_fraction, "", {0.0, 0.64, true, true});
+  } else if (r.has("grains.cloud_solid_fraction")) {
+    r.fail("grains.cloud_solid_fraction",
+           fmt::format("is used only by grains.placement = \"cloud\" (this scene's is \"{}\")", g.placement));
+  }
   return g;
+}
+
+const std::vector<std::string>& placement_names() {
+  static const std::vector<std::string> names{"grid", "cloud"};
+  return names;
 }
 
 BoxSpec read_box(const Reader& r, double d_max) {

@@ -19,7 +19,15 @@ struct GrainsSpec {
   double beta_b = 2.0;         // grains.beta_b, > 0 (default 2)
   double density = 2600.0;     // grains.density, kg/m^3 (default 2600, quartz sand)
   std::uint64_t seed = 1;      // grains.seed (default 1)
+  // grains.placement: "grid" (default; the paper's protocol: a dilute regular grid, 1.1 d_max
+  // pitch, that rains onto the pile layer by layer) or "cloud" (random non-overlapping positions
+  // in a column grains.cloud_solid_fraction full, collapsing together: YADE's makeCloud, as in
+  // reference_cases/yade/packing/deposit.py). See dem/placement.hpp.
+  std::string placement = "grid";
+  double cloud_solid_fraction = 0.25;  // grains.cloud_solid_fraction, in (0, 0.64) ("cloud" only; deposit.py's 0.25)
 };
+// The accepted values of grains.placement.
+const std::vector<std::string>& placement_names();
 GrainsSpec read_grains(const Reader& r);
 
 struct BoxSpec {

@@ -104,3 +104,41 @@ TEST(PackingScene, ContactSchemeNamesAndKeys) {
     EXPECT_THROW((void)qs::scene::read_packing_scene(rr), qs::InputError) << bad;
   }
 }
+
+TEST(PackingScene, PlacementAndCloudKeys) {
+  auto r = Reader::from_string(kBase, "t.toml");
+  auto s = qs::scene::read_packing_scene(r);
+  EXPECT_EQ(s.grains.placement, "grid");  // the paper's protocol stays the default
+  r = Reader::from_string(kBase, "t.toml");
+  r.apply_override("grains.placement=\"cloud\"");
+  (void)qs::scene::read_kind(r);
+  s = qs::scene::read_packing_scene(r);
+  r.finish();
+  EXPECT_EQ(s.grains.placement, "cloud");
+  EXPECT_EQ(s.grains.cloud_solid_fraction, 0.25);  // deposit.py's CLOUD_SOLID_FRACTION
+  r = Reader::from_string(kBase, "t.toml");
+  r.apply_override("grains.placement=\"cloud\"");
+  r.apply_override("grains.cloud_solid_fraction=0.3");
+  (void)qs::scene::read_kind(r);
+  s = qs::scene::read_packing_scene(r);
+  r.finish();
+  EXPECT_EQ(s.grains.cloud_solid_fraction, 0.3);
+
+  const std::string unknown = error_of("grains.placement=\"rain\"");
+  for (const char* part : {"grains.placement", "rain", "grid", "cloud"})
+    EXPECT_NE(unknown.find(part), std::string::npos) << unknown;
+  // The cloud's key under the grid would do nothing: refused, naming grains.placement.
+  EXPECT_NE(error_of("grains.cloud_solid_fraction=0.3").find("grains.placement"), std::string::npos);
+  for (const char* bad : {"grains.cloud_solid_fraction=0", "grains.cloud_solid_fraction=0.64",
+                          "grains.cloud_solid_fraction=-0.1"}) {
+    auto rr = Reader::from_string(kBase, "t.toml");
+    rr.apply_override("grains.placement=\"cloud\"");
+    rr.apply_override(bad);
+    try {
+      (void)qs::scene::read_packing_scene(rr);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const qs::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("grains.cloud_solid_fraction"), std::string::npos) << e.what();
+    }
+  }
+}
