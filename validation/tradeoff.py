@@ -1,17 +1,27 @@
 #!/usr/bin/python3
 """Speed against accuracy (issue 7, part 1): `make tradeoff`.
 
-Sweeps lattice settings over the simple cubic drag case (c = 0.125 against Zick & Homsy) and
-writes validation/out/tradeoff.csv (case,setting,collision,tau,precision,nodes_per_diameter,
-error,wall_time_s,memory_mib,mlups); reports/fig_tradeoff.py draws the Pareto plot from it.
-Prints, per case, the cheapest setting (wall time) that reaches 1 % and 5 %.
+Sweeps lattice settings over three cases and writes validation/out/tradeoff.csv (case,setting,
+collision,tau,precision,nodes_per_diameter,error,wall_time_s,memory_mib,mlups,...);
+reports/fig_tradeoff.py draws the Pareto plot from it. Prints, per case, the cheapest setting
+(wall time) that reaches 1 % and 5 %.
 
-  /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full]
+Cases:
+  sc_drag_c0125         simple cubic array, c = 0.125: drag K against Zick & Homsy (4.292)
+  packing_permeability  the small-30 deposited packing (scenes/quick/small-30.toml): the
+                        permeability of the reference flow against the finest setting swept
+                        (Bouzidi/TRT/double at 16 nodes per d_min); wall time = the LBM stages
+  critical_gradient     the same runs: the intersection i_c against the classical value
+                        (rho_s - rho_w)(1 - n)/rho_w with that run's lattice porosity;
+                        wall time = the whole run (its DEM part, ~8 s, is the same in all)
 
-Every run is capped at 20 000 steps: the double runs converge well before; float runs stall
-above the steady tolerance (absolute populations in float lose the small velocity signal to
-round-off) and are recorded with converged = False. The default grid is the subset this 2-core machine affords in ~15 minutes; --full adds the
-finer resolutions, tau 0.55/1.5 and the solid-boundary axis. Timings are medians of one run each:
+  /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30]
+
+Rows of cases not swept in this call are kept from the existing tradeoff.csv. sc runs are capped
+at 20 000 steps, small-30 flows at 30 000: double runs converge well before; float runs that
+stall above the steady tolerance are recorded with converged = False (and never count as an
+accuracy level). The default grid is the subset this 2-core machine affords; --full adds finer
+resolutions, tau 0.55-1.5 and every collision x precision family. Timings are one run each:
 relative, not absolute, figures (the machine may be shared).
 """
 import argparse
@@ -25,14 +35,17 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 ZH = {0.125: 4.292}  # Zick & Homsy 1982, shared/reference/zick-homsy-1982-simple-cubic.csv
+COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
+        "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value"]
 
 
-def run(binary, sets, out):
+def run(binary, scene, sets, out, tol_key, steps_key, max_steps):
     # Steady tolerance per precision: float's windowed residual bottoms out near 1e-7 (round-off),
     # so 1e-7 would run it to max_steps; 1e-5 leaves ~1e-4 of the drag to come in either.
     tol = "1e-5" if sets.get("lattice.precision") == "float" else "1e-7"
-    cmd = [binary, "run", str(ROOT / "scenes/flow/sc-0125.toml"), "--out", str(out), "--quiet",
-           "--set", f"run.tolerance={tol}", "--set", "run.max_steps=20000"] + [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+    cmd = [binary, "run", str(ROOT / scene), "--out", str(out), "--quiet",
+           "--set", f"{tol_key}={tol}", "--set", f"{steps_key}={max_steps}"]
+    cmd += [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
     t0 = time.monotonic()
     r = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.monotonic() - t0
@@ -42,27 +55,103 @@ def run(binary, sets, out):
 
 
 def summarize(rows):
-    """Cheapest setting per target. A setting counts only if it and every finer resolution of the
-    same family (solid, collision, tau, precision) stay within the target and converged: the
-    staircase error changes sign with resolution, and a lucky crossing is not an accuracy level."""
-    fam = {}
-    for r in rows:
-        fam.setdefault((r.get("solid_boundary"), r["collision"], str(r["tau"]), r["precision"]), []).append(r)
-    for target in (0.01, 0.05):
-        ok = []
-        for members in fam.values():
-            members.sort(key=lambda r: float(r["nodes_per_diameter"]))
-            for k, r in enumerate(members):
-                finer = members[k:]
-                if all(abs(float(x["error"])) <= target and str(x["converged"]) == "True" for x in finer):
-                    ok.append(r)
-                    break
-        if ok:
-            best = min(ok, key=lambda r: float(r["wall_time_s"]))
-            print(f"sc_drag_c0125: cheapest within {100 * target:g} % (and at every finer resolution swept): "
-                  f"{best['setting']} ({100 * float(best['error']):+.2f} %, {float(best['wall_time_s']):.1f} s)")
-        else:
-            print(f"sc_drag_c0125: no setting within {100 * target:g} % at all finer resolutions")
+    """Cheapest setting per case and target. A setting counts only if it and every finer
+    resolution of the same family (solid, collision, tau, precision) stay within the target and
+    converged: the staircase error changes sign with resolution, and a lucky crossing is not an
+    accuracy level. A case's reference run (error 0 by construction) is not a candidate."""
+    for case in dict.fromkeys(r["case"] for r in rows):
+        fam = {}
+        for r in rows:
+            if r["case"] == case and str(r.get("reference", "False")) != "True":
+                fam.setdefault((r.get("solid_boundary"), r["collision"], str(r["tau"]), r["precision"]), []).append(r)
+        for target in (0.01, 0.05):
+            ok = []
+            for members in fam.values():
+                members.sort(key=lambda r: float(r["nodes_per_diameter"]))
+                for k, r in enumerate(members):
+                    if all(abs(float(x["error"])) <= target and str(x["converged"]) == "True" for x in members[k:]):
+                        ok.append(r)
+                        break
+            if ok:
+                best = min(ok, key=lambda r: float(r["wall_time_s"]))
+                print(f"{case}: cheapest within {100 * target:g} % (and at every finer resolution swept): "
+                      f"{best['setting']} ({100 * float(best['error']):+.2f} %, {float(best['wall_time_s']):.1f} s)")
+            else:
+                print(f"{case}: no setting within {100 * target:g} % at every finer resolution swept")
+
+
+def sweep_sc(a, out):
+    npd = [6, 8, 12, 16, 24, 32] if a.full else [6, 8, 12, 16]
+    taus = [0.55, 0.8, 1.0, 1.5] if a.full else [1.0]
+    grid = list(itertools.product(["halfway_bounce_back", "bouzidi"], ["bgk", "trt", "mrt"], taus,
+                                  ["double", "float"], npd))
+    rows = []
+    for k, (sb, c, tau, p, n) in enumerate(grid, 1):
+        setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
+        sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
+                "lattice.precision": p, "geometry.nodes_per_diameter": n}
+        j, wall, err = run(a.bin, "scenes/flow/sc-0125.toml", sets, out / "tradeoff_run", "run.tolerance",
+                           "run.max_steps", 20000)
+        if j is None:
+            print(f"[sc {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
+            continue
+        e = j["drag_K"] / ZH[0.125] - 1
+        rows.append({"case": "sc_drag_c0125", "setting": setting, "collision": c, "tau": tau, "precision": p,
+                     "nodes_per_diameter": n, "error": e, "wall_time_s": j["wall_time_s"],
+                     "memory_mib": max(s["peak_memory_mib"] for s in j["stages"]), "mlups": j["mlups"],
+                     "solid_boundary": sb, "converged": j["converged"], "reference": False, "value": j["drag_K"]})
+        print(f"[sc {k}/{len(grid)}] {setting}: error {100 * e:+.2f} %, {j['wall_time_s']:.1f} s", file=sys.stderr)
+    return rows
+
+
+SMALL30_REF = ("bouzidi", "trt", 1.0, "double", 16)
+
+
+def sweep_small30(a, out):
+    """One quick-condition run per setting on scenes/quick/small-30.toml gives two rows: the
+    reference flow's permeability (against SMALL30_REF) and the intersection i_c (against the
+    classical value of the same run)."""
+    if a.full:
+        fams = [(sb, c, 1.0, p) for sb in ("halfway_bounce_back", "bouzidi") for c in ("bgk", "trt", "mrt")
+                for p in ("double", "float")]
+    else:
+        fams = [("halfway_bounce_back", "trt", 1.0, "double"), ("bouzidi", "trt", 1.0, "double"),
+                ("halfway_bounce_back", "mrt", 1.0, "double"), ("halfway_bounce_back", "trt", 1.0, "float")]
+    grid = [SMALL30_REF] + [f + (n,) for f in fams for n in (4, 6, 8, 12)]
+    runs = []
+    for k, (sb, c, tau, p, n) in enumerate(grid, 1):
+        setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
+        sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
+                "lattice.precision": p, "lattice.nodes_per_d_min": n}
+        j, wall, err = run(a.bin, "scenes/quick/small-30.toml", sets, out / "tradeoff_run", "flow.tolerance",
+                           "flow.max_steps", 30000)
+        if j is None:
+            print(f"[small30 {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
+            if k == 1:
+                raise SystemExit(f"tradeoff: the reference run {setting} failed: {err}")
+            continue
+        runs.append(((sb, c, tau, p, n), setting, j))
+        print(f"[small30 {k}/{len(grid)}] {setting}: k {j['reference_flow']['permeability']:.4g} m^2, "
+              f"i_c {j['critical_gradient']:.4f} (classical {j['critical_gradient_analytic']:.4f}), "
+              f"{j['wall_time_s']:.1f} s", file=sys.stderr)
+    k_ref = runs[0][2]["reference_flow"]["permeability"]
+    rows = []
+    for key, setting, j in runs:
+        sb, c, tau, p, n = key
+        rf = j["reference_flow"]
+        lbm = sum(s["wall_time_s"] for s in j["stages"] if s["name"].startswith("lbm"))
+        steps = rf["lbm_steps"] + sum(x["lbm_steps"] for x in j.get("linearity_checks", []))
+        fluid_nodes = j["porosity_lattice"] * j["sample_area"] * j["sample_length"] / j["units"]["dx"] ** 3
+        base = {"setting": setting, "collision": c, "tau": tau, "precision": p, "nodes_per_diameter": n,
+                "memory_mib": max(s["peak_memory_mib"] for s in j["stages"]),
+                "mlups": fluid_nodes * steps / max(lbm, 1e-9) / 1e6,  # sample slab only: a lower bound
+                "solid_boundary": sb, "converged": rf["converged"]}
+        rows.append(dict(base, case="packing_permeability", reference=key == SMALL30_REF,
+                         error=rf["permeability"] / k_ref - 1, wall_time_s=lbm, value=rf["permeability"]))
+        rows.append(dict(base, case="critical_gradient", reference=False,
+                         error=j["critical_gradient"] / j["critical_gradient_analytic"] - 1,
+                         wall_time_s=j["wall_time_s"], value=j["critical_gradient"]))
+    return rows
 
 
 def main(argv=None):
@@ -70,42 +159,33 @@ def main(argv=None):
     ap.add_argument("--bin", default=str(ROOT / "build/bin/quicksand"))
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
+    ap.add_argument("--cases", default="sc,small30", help="case groups to sweep: sc, small30 (comma-separated)")
     ap.add_argument("--summarize", action="store_true", help="only summarize an existing tradeoff.csv")
     a = ap.parse_args(argv)
-    if a.summarize:
-        summarize(list(csv.DictReader(open(Path(a.out) / "tradeoff.csv"))))
-        return 0
-    npd = [6, 8, 12, 16, 24, 32] if a.full else [6, 8, 12, 16]
-    coll = ["bgk", "trt", "mrt"]
-    taus = [0.55, 0.8, 1.0, 1.5] if a.full else [1.0]
-    prec = ["double", "float"]
-    solid = ["halfway_bounce_back", "bouzidi"]
     out = Path(a.out)
+    if a.summarize:
+        summarize(list(csv.DictReader(open(out / "tradeoff.csv"))))
+        return 0
+    want = [c.strip() for c in a.cases.split(",") if c.strip()]
+    unknown = set(want) - {"sc", "small30"}
+    if unknown:
+        ap.error(f"unknown case group(s) {sorted(unknown)}: choose from sc, small30")
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    grid = list(itertools.product(solid, coll, taus, prec, npd))
-    for k, (sb, c, tau, p, n) in enumerate(grid, 1):
-        setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
-        sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
-                "lattice.precision": p, "geometry.nodes_per_diameter": n}
-        j, wall, err = run(a.bin, sets, out / "tradeoff_run")
-        if j is None:
-            print(f"[{k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
-            continue
-        e = j["drag_K"] / ZH[0.125] - 1
-        mem = max(s["peak_memory_mib"] for s in j["stages"])
-        rows.append({"case": "sc_drag_c0125", "setting": setting, "collision": c, "tau": tau, "precision": p,
-                     "nodes_per_diameter": n, "error": e, "wall_time_s": j["wall_time_s"], "memory_mib": mem,
-                     "mlups": j["mlups"], "solid_boundary": sb, "converged": j["converged"]})
-        print(f"[{k}/{len(grid)}] {setting}: error {100 * e:+.2f} %, {j['wall_time_s']:.1f} s", file=sys.stderr)
-    cols = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
-            "memory_mib", "mlups", "solid_boundary", "converged"]
-    with open(out / "tradeoff.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=cols)
+    if "sc" in want:
+        rows += sweep_sc(a, out)
+    if "small30" in want:
+        rows += sweep_small30(a, out)
+    swept = {r["case"] for r in rows}
+    old = out / "tradeoff.csv"
+    if old.exists():  # keep the rows of the cases this call did not sweep
+        rows = [r for r in csv.DictReader(open(old)) if r["case"] not in swept] + rows
+    with open(old, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLS, restval="", extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
     summarize(rows)
-    print(f"wrote {out / 'tradeoff.csv'} ({len(rows)} runs)")
+    print(f"wrote {old} ({len(rows)} rows)")
     return 0
 
 
