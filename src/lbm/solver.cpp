@@ -17,6 +17,11 @@ using namespace d3q19;
 // than it saves, and on a loaded machine a descheduled thread stalls every barrier.
 constexpr std::size_t kParallelMin = 32768;
 
+// The population arrays hold g_q = f_q - w_q rho0 (rho0 = 1), in Real, and every scheme works on
+// g (equilibrium.hpp): in float an absolute f ~ w_q cannot resolve the ~1e-6 relative
+// non-equilibrium of creeping flow, and the steady residual stalled at 1e-6 to 4e-4
+// (tests/unit/lbm/test_float_shift.cpp).
+
 template <class Real, class Coll, class Solid, class Pres>
 class Solver final : public FlowSolver {
  public:
@@ -46,8 +51,8 @@ class Solver final : public FlowSolver {
     }
   }
   void set_pressure_densities(double r0, double r1) override {
-    rho_face_[0] = Real(r0);
-    rho_face_[1] = Real(r1);
+    drho_face_[0] = Real(r0 - 1.0);
+    drho_face_[1] = Real(r1 - 1.0);
   }
   void initialize(double r0, double r1, const std::array<double, 3>& u) override {
     const int nz = topo_.nz();
@@ -55,18 +60,15 @@ class Solver final : public FlowSolver {
     const Real usq = uu[0] * uu[0] + uu[1] * uu[1] + uu[2] * uu[2];
     for (std::size_t n = 0; n < N_; ++n) {
       const double t = nz > 1 ? double(topo_.coord(n)[2]) / double(nz - 1) : 0.0;
-      const Real rho = Real(r0 + (r1 - r0) * t);
-      for (int q = 0; q < Q; ++q) a_[std::size_t(q) * N_ + n] = feq<Real>(q, rho, uu, usq);
+      const Real drho = Real((r0 - 1.0) + (r1 - r0) * t);
+      for (int q = 0; q < Q; ++q) a_[std::size_t(q) * N_ + n] = feq_shifted<Real>(q, drho, uu, usq);
     }
     steps_ = 0;
   }
 
   void scale_deviation(double sc) override {
-    for (int q = 0; q < Q; ++q)
-      for (std::size_t n = 0; n < N_; ++n) {
-        Real& f = a_[std::size_t(q) * N_ + n];
-        f = Real(w[q]) + Real(sc) * (f - Real(w[q]));
-      }
+    const Real s = Real(sc);
+    for (Real& g : a_) g *= s;  // g is already f - w rho0
   }
 
   Moments moments() const override {
@@ -108,8 +110,8 @@ class Solver final : public FlowSolver {
       const double fout = double(a_[std::size_t(o) * N_ + std::size_t(l.node)]);
       // Relative to the rest state (rho0 = 1): a grain whose voxels touch another's has an open
       // lattice surface, and the ambient pressure rho0/3 on it would give a large spurious force
-      // (it cancels between the two grains, not on each).
-      const double mag = fout + fin - 2.0 * w[o];
+      // (it cancels between the two grains, not on each). The stored g = f - w are that already.
+      const double mag = fout + fin;
       ObjectForce& of = out[std::size_t(l.object)];
       const double F[3] = {mag * c[o][0], mag * c[o][1], mag * c[o][2]};
       for (int a = 0; a < 3; ++a) of.force[a] += F[a];
@@ -162,7 +164,7 @@ class Solver final : public FlowSolver {
   // The populations the next streaming reads (post-collision); bounce-back reads them too.
   const Real* b_ready() const { return a_.data(); }
 
-  // Moments of the post-collision state: rho, and rho u = sum f c - F/2 (Guo).
+  // Moments of the post-collision state: rho = 1 + sum g, and rho u = sum g c - F/2 (Guo).
   inline void node_moments(std::size_t n, double& rho, double j[3]) const {
     double r = 0, jx = 0, jy = 0, jz = 0;
     for (int q = 0; q < Q; ++q) {
@@ -172,7 +174,7 @@ class Solver final : public FlowSolver {
       jy += f * c[q][1];
       jz += f * c[q][2];
     }
-    rho = r;
+    rho = 1.0 + r;
     const double m = double(mask_[n]);
     j[0] = jx - 0.5 * m * double(F_[0]);
     j[1] = jy - 0.5 * m * double(F_[1]);
@@ -197,7 +199,7 @@ class Solver final : public FlowSolver {
     const Link* links = topo_.links().data();
     const std::size_t N = N_;
     const Real* mask = mask_.data();
-    [[maybe_unused]] const Real rho_face = kSide >= 0 ? rho_face_[kSide] : Real(1);
+    [[maybe_unused]] const Real drho_face = kSide >= 0 ? drho_face_[kSide] : Real(0);
     const Coll coll = coll_;
 #pragma omp parallel for schedule(static) if (end - begin > kParallelMin)
     for (std::size_t n = begin; n < end; ++n) {
@@ -205,18 +207,18 @@ class Solver final : public FlowSolver {
       for (int q = 0; q < Q; ++q) {
         const int32_t s = nb[std::size_t(q) * N + n];
         if (s >= 0) f[q] = A[std::size_t(q) * N + std::size_t(s)];
-        else if (s == Topology::kOpen) f[q] = Real(0);
+        else if (s == Topology::kOpen) f[q] = Real(0);  // set by the pressure scheme
         else f[q] = Solid::template incoming<Real>(A, N, nb, n, q, links[-s - 1]);
       }
-      if constexpr (kSide >= 0) Pres::template complete<Real>(f, rho_face, kSide);
-      Real rho = 0, jx = 0, jy = 0, jz = 0;
+      if constexpr (kSide >= 0) Pres::template complete<Real>(f, drho_face, kSide);
+      Real drho = 0, jx = 0, jy = 0, jz = 0;
       for (int q = 0; q < Q; ++q) {
-        rho += f[q];
+        drho += f[q];
         jx += f[q] * Real(c[q][0]);
         jy += f[q] * Real(c[q][1]);
         jz += f[q] * Real(c[q][2]);
       }
-      const Real inv = Real(1) / rho;
+      const Real inv = Real(1) / (Real(1) + drho);
       Real u[3] = {jx * inv, jy * inv, jz * inv};
       Real F[3] = {0, 0, 0};
       if constexpr (kForce) {
@@ -228,7 +230,7 @@ class Solver final : public FlowSolver {
         u[1] += Real(0.5) * F[1] * inv;
         u[2] += Real(0.5) * F[2] * inv;
       }
-      coll.template collide<Real, kForce>(f, rho, u, F);
+      coll.template collide<Real, kForce>(f, drho, u, F);
       for (int q = 0; q < Q; ++q) B[std::size_t(q) * N + n] = f[q];
     }
   }
@@ -240,7 +242,7 @@ class Solver final : public FlowSolver {
   std::vector<Real> a_, b_;
   std::vector<Real> mask_;  // 1 where the body force acts, else 0
   Real F_[3] = {0, 0, 0};
-  Real rho_face_[2] = {1, 1};
+  Real drho_face_[2] = {0, 0};  // imposed face densities minus rho0
   long steps_ = 0;
 };
 

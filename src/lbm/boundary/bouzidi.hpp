@@ -5,6 +5,8 @@
 // with c_i pointing into the solid. Bouzidi, Firdaouss & Lallemand (2001),
 // doi:10.1063/1.1399290. Second order in the wall location for curved walls; not exactly mass
 // conserving; falls back to halfway bounce-back where the second fluid node is missing.
+// On shifted populations g = f - w (equilibrium.hpp) the rule is the same: its weights sum to 1
+// and it mixes only directions i and opp(i), of equal w.
 #include <cstddef>
 #include <cstdint>
 

@@ -4,6 +4,7 @@
 // Ladd (1994), doi:10.1017/S0022112094001771; Ziegler (1993), doi:10.1007/BF01049438.
 // Second order for walls midway between nodes; curved walls become staircases, first order in
 // their location. The momentum exchange is (f*_{opp q} + f_q) c_{opp q} per link.
+// On shifted populations g = f - w (equilibrium.hpp) the rule is the same: w_q = w_opp(q).
 #include <cstddef>
 #include <cstdint>
 

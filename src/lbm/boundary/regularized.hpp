@@ -7,6 +7,8 @@
 // which filters the non-hydrodynamic (ghost) content that Zou-He passes on.
 // Latt, Chopard, Malaspinas, Deville & Michler, Phys. Rev. E 77:056703 (2008),
 // doi:10.1103/PhysRevE.77.056703 (the "regularized" scheme of their Sec. III).
+// On shifted populations g = f - w (equilibrium.hpp) with the shifted equilibrium; the density
+// sum takes the weights' share as in Zou-He (zou_he.hpp).
 // The face density is rho_w to round-off (the regularized part carries no mass or momentum).
 // (The brief's alternative, anti-bounce-back, needs the face node's own post-collision outgoing
 // populations, which the complete(f, rho, side) interface does not see; its on-node variant
@@ -22,9 +24,10 @@ struct Regularized {
                                    "face node rebuilt as feq(rho_w, u) + w/(2 cs^4) Q:Pi_neq, Pi_neq from non-eq bounce-back",
                                    "Latt, Chopard, Malaspinas, Deville & Michler 2008, doi:10.1103/PhysRevE.77.056703",
                                    "2", "face nodes must be fluid; u_x = u_y = 0 imposed on the face; filters ghost modes there"};
-  // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1).
+  // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1). f: shifted
+  // populations; drho: the imposed density minus rho0 = 1.
   template <class Real>
-  static inline void complete(Real* f, Real rho, int side) {
+  static inline void complete(Real* f, Real drho, int side) {
     using namespace d3q19;
     const int cin = side == 0 ? 1 : -1;  // c_z of the unknowns
     Real K0 = 0, out = 0;
@@ -32,11 +35,11 @@ struct Regularized {
       if (c[q][2] == 0) K0 += f[q];
       else if (c[q][2] == -cin) out += f[q];
     }
-    const Real uz = Real(cin) * (Real(1) - (K0 + Real(2) * out) / rho);
+    const Real uz = Real(cin) * (drho - (K0 + Real(2) * out)) / (Real(1) + drho);
     const Real u[3] = {0, 0, uz};
     const Real usq = uz * uz;
     Real eq[Q];
-    for (int q = 0; q < Q; ++q) eq[q] = feq<Real>(q, rho, u, usq);
+    for (int q = 0; q < Q; ++q) eq[q] = feq_shifted<Real>(q, drho, u, usq);
     for (int q = 0; q < Q; ++q)
       if (c[q][2] == cin) f[q] = eq[q] + (f[opp[q]] - eq[opp[q]]);
     Real P[3][3] = {};

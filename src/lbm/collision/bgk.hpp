@@ -19,12 +19,13 @@ struct Bgk {
   double omega;
   explicit Bgk(const CollisionParams& p) : omega(1.0 / p.tau) {}
 
+  // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real rho, const Real u[3], const Real F[3]) const {
+  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     const Real om = Real(omega);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     for (int q = 0; q < d3q19::Q; ++q) {
-      f[q] += om * (feq<Real>(q, rho, u, usq) - f[q]);
+      f[q] += om * (feq_shifted<Real>(q, drho, u, usq) - f[q]);
       if constexpr (kForce) {
         Real odd, even;
         guo_parts<Real>(q, u, F, odd, even);

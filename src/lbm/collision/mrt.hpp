@@ -13,6 +13,8 @@
 // (TRT) would need s_q, s_m -> 0 as tau -> 1/2 and loses the stability that is MRT's point
 // (d'Humieres & Ginzburg 2009,
 // doi:10.1016/j.camwa.2009.02.008); use trt for viscosity-independent walls.
+#include <type_traits>
+
 #include "lbm/d3q19.hpp"
 #include "lbm/equilibrium.hpp"
 #include "lbm/scheme_info.hpp"
@@ -58,6 +60,66 @@ constexpr Basis make_basis() {
   return b;
 }
 inline constexpr Basis kBasis = make_basis();
+
+// The transforms with M's structure written out (the dense rows above are the reference;
+// tests/unit/lbm/test_mrt.cpp checks both against them). Opposite directions are adjacent
+// (d3q19.hpp), and every row is even or odd in c: the even moments see only the pair sums
+// p_i = f_{2i-1} + f_{2i}, the odd ones only the differences d_i, i = 1..9, with pairs
+// x, y, z, (1,1,0), (1,0,1), (0,1,1), (1,-1,0), (1,0,-1), (0,1,-1) in that order. Entries
+// are small integers: the rows cost ~70 additions instead of 19 x 19 multiply-adds.
+template <class Real>
+inline void to_moments(const Real* f, Real* m) {
+  const Real p1 = f[1] + f[2], p2 = f[3] + f[4], p3 = f[5] + f[6], p4 = f[7] + f[8], p5 = f[9] + f[10],
+             p6 = f[11] + f[12], p7 = f[13] + f[14], p8 = f[15] + f[16], p9 = f[17] + f[18];
+  const Real d1 = f[1] - f[2], d2 = f[3] - f[4], d3 = f[5] - f[6], d4 = f[7] - f[8], d5 = f[9] - f[10],
+             d6 = f[11] - f[12], d7 = f[13] - f[14], d8 = f[15] - f[16], d9 = f[17] - f[18];
+  const Real sa = p1 + p2 + p3, sd = (p4 + p7) + (p5 + p8) + (p6 + p9);
+  m[0] = f[0] + sa + sd;
+  m[1] = Real(-30) * f[0] - Real(11) * sa + Real(8) * sd;
+  m[2] = Real(12) * f[0] - Real(4) * sa + sd;
+  const Real X = (d4 + d7) + (d5 + d8), Y = (d4 - d7) + (d6 + d9), Z = (d5 - d8) + (d6 - d9);
+  m[3] = d1 + X;
+  m[4] = Real(-4) * d1 + X;
+  m[5] = d2 + Y;
+  m[6] = Real(-4) * d2 + Y;
+  m[7] = d3 + Z;
+  m[8] = Real(-4) * d3 + Z;
+  const Real A = Real(2) * p1 - p2 - p3, D = (p4 + p7) + (p5 + p8) - Real(2) * (p6 + p9);
+  m[9] = A + D;
+  m[10] = Real(-2) * A + D;
+  const Real Wa = p2 - p3, Wd = (p4 + p7) - (p5 + p8);
+  m[11] = Wa + Wd;
+  m[12] = Real(-2) * Wa + Wd;
+  m[13] = p4 - p7;
+  m[14] = p6 - p9;
+  m[15] = p5 - p8;
+  m[16] = (d4 + d7) - (d5 + d8);
+  m[17] = (d7 - d4) + (d6 + d9);
+  m[18] = (d5 - d8) - (d6 - d9);
+}
+
+// f_q += sum_k M[k][q] m[k] (M^-1 = M^T D^-1 with the 1/|row|^2 already folded into m).
+template <class Real>
+inline void add_from_moments(const Real* m, Real* f) {
+  f[0] += m[0] - Real(30) * m[1] + Real(12) * m[2];
+  const Real ba = m[0] - Real(11) * m[1] - Real(4) * m[2];  // even part shared by axis pairs
+  const Real bd = m[0] + Real(8) * m[1] + m[2];             // and by diagonal pairs
+  const Real jqx = m[3] + m[4], jqy = m[5] + m[6], jqz = m[7] + m[8];
+  const Real pp = m[9] + m[10], ww = m[11] + m[12];
+  auto put = [f](int q, Real e, Real o) {
+    f[q] += e + o;
+    f[q + 1] += e - o;
+  };
+  put(1, ba + Real(2) * m[9] - Real(4) * m[10], m[3] - Real(4) * m[4]);
+  put(3, ba - m[9] + Real(2) * m[10] + m[11] - Real(2) * m[12], m[5] - Real(4) * m[6]);
+  put(5, ba - m[9] + Real(2) * m[10] - m[11] + Real(2) * m[12], m[7] - Real(4) * m[8]);
+  put(7, bd + pp + ww + m[13], jqx + jqy + m[16] - m[17]);
+  put(9, bd + pp - ww + m[15], jqx + jqz - m[16] + m[18]);
+  put(11, bd - Real(2) * pp + m[14], jqy + jqz + m[17] - m[18]);
+  put(13, bd + pp + ww - m[13], jqx - jqy + m[16] + m[17]);
+  put(15, bd + pp - ww - m[15], jqx - jqz - m[16] - m[18]);
+  put(17, bd - Real(2) * pp - m[14], jqy - jqz + m[17] + m[18]);
+}
 }  // namespace mrt_detail
 
 struct Mrt {
@@ -66,7 +128,7 @@ struct Mrt {
                                    "eps/pi 1.4, q 1.2, m 1.98; Guo forcing in moment space",
                                    "d'Humieres et al. 2002, doi:10.1098/rsta.2001.1955",
                                    "2; halfway wall slip as TRT with Lambda = 0.0871 (tau - 1/2) (tau-dependent)",
-                                   "about 2-3x the cost of BGK per node; bulk viscosity set by lattice.bulk_tau"};
+                                   "about 1.5x the cost of TRT per node; bulk viscosity set by lattice.bulk_tau"};
   static constexpr double kEps = 1.4, kQ = 1.2, kPi = 1.4, kM = 1.98;  // d'Humieres et al. 2002, Eq. (3.7)
   double s[19];
   explicit Mrt(const CollisionParams& p) {
@@ -74,7 +136,13 @@ struct Mrt {
     // Conserved moments (rho, j) get 0: their non-equilibrium part is -F/2 (Guo's half-force
     // shift) and (1 - 0/2) F adds the whole force, as in BGK.
     const double v[19] = {0, se, kEps, 0, kQ, 0, kQ, 0, kQ, sn, kPi, sn, kPi, sn, sn, sn, kM, kM, kM};
-    for (int k = 0; k < 19; ++k) s[k] = v[k];
+    for (int k = 0; k < 19; ++k) {
+      s[k] = v[k];
+      relax_.d[k] = v[k] * mrt_detail::kBasis.inv_norm[k];
+      force_.d[k] = (1.0 - 0.5 * v[k]) * mrt_detail::kBasis.inv_norm[k];
+      relax_.f[k] = float(relax_.d[k]);
+      force_.f[k] = float(force_.d[k]);
+    }
   }
   // The TRT-equivalent wall number of a plane channel (walls normal to x, flow along z): the odd
   // part of the crossing populations is 1/4 energy flux q_z and 3/4 m moments, so
@@ -82,37 +150,43 @@ struct Mrt {
   // tests/unit/lbm/test_mrt.cpp checks the slip it predicts to round-off.
   static double lambda(double tau) { return (tau - 0.5) * (0.25 * (1.0 / kQ - 0.5) + 0.75 * (1.0 / kM - 0.5)); }
 
+  // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real rho, const Real u[3], const Real F[3]) const {
+  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     using namespace d3q19;
-    constexpr const auto& B = mrt_detail::kBasis;
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     Real d[Q], src[Q];
     for (int q = 0; q < Q; ++q) {
-      d[q] = f[q] - feq<Real>(q, rho, u, usq);
+      d[q] = f[q] - feq_shifted<Real>(q, drho, u, usq);
       if constexpr (kForce) {
         Real odd, even;
         guo_parts<Real>(q, u, F, odd, even);
         src[q] = odd + even;
       }
     }
-    Real dm[Q];
-    for (int k = 0; k < Q; ++k) {
-      Real mn = 0, ms = 0;
-      for (int q = 0; q < Q; ++q) {
-        mn += Real(B.m[k][q]) * d[q];
-        if constexpr (kForce) ms += Real(B.m[k][q]) * src[q];
-      }
-      const Real sk = Real(s[k]);
-      dm[k] = -sk * mn;
-      if constexpr (kForce) dm[k] += (Real(1) - Real(0.5) * sk) * ms;
-      dm[k] *= Real(B.inv_norm[k]);
+    Real mn[Q], dm[Q];
+    mrt_detail::to_moments(d, mn);
+    if constexpr (kForce) {
+      Real ms[Q];
+      mrt_detail::to_moments(src, ms);
+      for (int k = 0; k < Q; ++k) dm[k] = (-coef<Real>(relax_, k) * mn[k] + coef<Real>(force_, k) * ms[k]);
+    } else {
+      for (int k = 0; k < Q; ++k) dm[k] = -coef<Real>(relax_, k) * mn[k];
     }
-    for (int q = 0; q < Q; ++q) {
-      Real acc = 0;
-      for (int k = 0; k < Q; ++k) acc += Real(B.m[k][q]) * dm[k];
-      f[q] += acc;
-    }
+    mrt_detail::add_from_moments(dm, f);
+  }
+
+ private:
+  // Per moment k, s_k / |row k|^2 and (1 - s_k/2) / |row k|^2, in both precisions.
+  struct Coef {
+    double d[19];
+    float f[19];
+  };
+  Coef relax_{}, force_{};
+  template <class Real>
+  static Real coef(const Coef& c, int k) {
+    if constexpr (std::is_same_v<Real, float>) return c.f[k];
+    else return Real(c.d[k]);
   }
 };
 

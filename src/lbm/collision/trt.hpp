@@ -20,13 +20,14 @@ struct Trt {
   explicit Trt(const CollisionParams& p)
       : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}
 
+  // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real rho, const Real u[3], const Real F[3]) const {
+  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     using namespace d3q19;
     const Real op = Real(omega_p), om = Real(omega_m);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     {
-      const Real e0 = feq<Real>(0, rho, u, usq);
+      const Real e0 = feq_shifted<Real>(0, drho, u, usq);
       f[0] += op * (e0 - f[0]);
       if constexpr (kForce) {
         Real odd, even;
@@ -36,7 +37,7 @@ struct Trt {
     }
     for (int q = 1; q < Q; q += 2) {
       const int r = q + 1;  // opposite of q in ordering A
-      const Real eq_q = feq<Real>(q, rho, u, usq), eq_r = feq<Real>(r, rho, u, usq);
+      const Real eq_q = feq_shifted<Real>(q, drho, u, usq), eq_r = feq_shifted<Real>(r, drho, u, usq);
       const Real fp = Real(0.5) * (f[q] + f[r]), fm = Real(0.5) * (f[q] - f[r]);
       const Real ep = Real(0.5) * (eq_q + eq_r), em = Real(0.5) * (eq_q - eq_r);
       Real dp = op * (ep - fp), dm = om * (em - fm);

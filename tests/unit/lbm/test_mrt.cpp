@@ -12,9 +12,10 @@ using namespace qs::lbm;
 using namespace qs::lbm::testing;
 
 namespace {
-// A random non-equilibrium state near rest, its force-shifted velocity and a body force.
+// A random non-equilibrium state near rest, stored shifted (f - w, as the solver does), its
+// density deviation, force-shifted velocity and a body force.
 struct NodeState {
-  double f[19], rho = 0, u[3] = {0, 0, 0}, F[3] = {2e-4, -1e-4, 3e-4};
+  double f[19], drho = 0, u[3] = {0, 0, 0}, F[3] = {2e-4, -1e-4, 3e-4};
 };
 NodeState random_node(unsigned seed) {
   std::mt19937 rng(seed);
@@ -22,11 +23,11 @@ NodeState random_node(unsigned seed) {
   NodeState s;
   double j[3] = {0, 0, 0};
   for (int q = 0; q < 19; ++q) {
-    s.f[q] = d3q19::w[q] * (1 + d(rng));
-    s.rho += s.f[q];
+    s.f[q] = d3q19::w[q] * d(rng);
+    s.drho += s.f[q];
     for (int a = 0; a < 3; ++a) j[a] += s.f[q] * d3q19::c[q][a];
   }
-  for (int a = 0; a < 3; ++a) s.u[a] = (j[a] + 0.5 * s.F[a]) / s.rho;
+  for (int a = 0; a < 3; ++a) s.u[a] = (j[a] + 0.5 * s.F[a]) / (1 + s.drho);
   return s;
 }
 SteadyOptions tight() {
@@ -42,16 +43,49 @@ TEST(Mrt, CollisionConservesMassAndMomentum) {
   for (double tau : {0.51, 0.8, 2.0}) {
     collision::Mrt m({tau, 3.0 / 16.0, 0.7});
     auto s = random_node(7);
-    m.collide<double, true>(s.f, s.rho, s.u, s.F);
-    double rho = 0, j[3] = {0, 0, 0};
+    const double rho0 = 1 + s.drho, u0[3] = {s.u[0], s.u[1], s.u[2]};
+    m.collide<double, true>(s.f, s.drho, s.u, s.F);
+    double drho = 0, j[3] = {0, 0, 0};
     for (int q = 0; q < 19; ++q) {
-      rho += s.f[q];
+      drho += s.f[q];
       for (int a = 0; a < 3; ++a) j[a] += s.f[q] * d3q19::c[q][a];
     }
     // Round-off of a 19 x 19 transform of O(1) numbers in double: 1e-15 absolute.
-    EXPECT_NEAR(rho, s.rho, 1e-15) << tau;
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], s.rho * s.u[a] + 0.5 * s.F[a], 1e-15) << tau << " a " << a;
+    EXPECT_NEAR(drho, s.drho, 1e-15) << tau;
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(j[a], rho0 * u0[a] + 0.5 * s.F[a], 1e-15) << tau << " a " << a;
   }
+}
+
+// The written-out transforms (mrt_detail::to_moments, add_from_moments) are d'Humieres' dense
+// matrix M (built from its defining polynomials in kBasis) and its transpose, on random vectors
+// of O(1) entries: integer weights, so the bound is round-off of ~20-term sums in double.
+TEST(Mrt, SparseTransformsAreTheDenseMatrix) {
+  const auto& B = collision::mrt_detail::kBasis;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    double f[19], m[19], back[19] = {};
+    for (double& x : f) x = d(rng);
+    collision::mrt_detail::to_moments(f, m);
+    for (int k = 0; k < 19; ++k) {
+      double ref = 0;
+      for (int q = 0; q < 19; ++q) ref += B.m[k][q] * f[q];
+      EXPECT_NEAR(m[k], ref, 1e-12) << "moment " << k;
+    }
+    collision::mrt_detail::add_from_moments(f, back);
+    for (int q = 0; q < 19; ++q) {
+      double ref = 0;
+      for (int k = 0; k < 19; ++k) ref += B.m[k][q] * f[k];
+      EXPECT_NEAR(back[q], ref, 1e-12) << "direction " << q;
+    }
+  }
+  // Orthogonality, on which M^-1 = M^T D^-1 rests.
+  for (int k = 0; k < 19; ++k)
+    for (int l = 0; l < 19; ++l) {
+      int dot = 0;
+      for (int q = 0; q < 19; ++q) dot += B.m[k][q] * B.m[l][q];
+      if (k != l) EXPECT_EQ(dot, 0) << k << " " << l;
+    }
 }
 
 // Whole-solver conservation: a periodic box with solids keeps its mass; without solids the
