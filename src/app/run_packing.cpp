@@ -136,6 +136,7 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
                  {"beta_b", sc.grains.beta_b},
                  {"density", sc.grains.density},
                  {"seed", sc.grains.seed},
+                 {"placement", sc.grains.placement},
                  {"grading_ks_distance", dem::grading_ks_distance(grading, diameters)},
                  {"volume_weighted_effective_size", dem::volume_weighted_effective_size(diameters)}};
   j["box"] = {{"lx", sc.box.lx}, {"ly", sc.box.ly}};

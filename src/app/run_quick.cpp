@@ -132,6 +132,8 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["sample_length"] = R.sample_length;
   j["sample_area"] = R.area;
   j["grains"] = R.positions.size();
+  j["grains_source"] = sc.grains_file ? sc.grains_file->string() : "deposited (placement " + sc.grains.placement + ")";
+  j["contact_scheme"] = sc.contact.scheme;
   j["reference_gradient"] = R.i_ref;
   j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
   j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
