@@ -10,12 +10,13 @@
 // Skordos (1993), doi:10.1103/PhysRevE.48.4823; Lehmann, Krause, Amati, Sega, Harting & Gekle
 // (2022), doi:10.1103/PhysRevE.106.015308 (the float error it removes).
 #include "lbm/d3q19.hpp"
+#include "lbm/scheme_info.hpp"
 
 namespace qs::lbm {
 
 // f^eq_q - w_q at density 1 + drho: w_q [drho + rho (3 c.u + 4.5 (c.u)^2 - 1.5 u.u)].
 template <class Real>
-inline Real feq_shifted(int q, Real drho, const Real u[3], Real usq) {
+QS_LBM_KERNEL Real feq_shifted(int q, Real drho, const Real u[3], Real usq) {
   using namespace d3q19;
   const Real cu = Real(c[q][0]) * u[0] + Real(c[q][1]) * u[1] + Real(c[q][2]) * u[2];
   const Real rho = Real(1) + drho;
@@ -25,7 +26,7 @@ inline Real feq_shifted(int q, Real drho, const Real u[3], Real usq) {
 // Guo, Zheng & Shi (2002), doi:10.1103/PhysRevE.65.046308, split into the part odd in c
 // (3 c.F) and the part even in c (9 (c.u)(c.F) - 3 u.F), each weighted by w_q.
 template <class Real>
-inline void guo_parts(int q, const Real u[3], const Real F[3], Real& odd, Real& even) {
+QS_LBM_KERNEL void guo_parts(int q, const Real u[3], const Real F[3], Real& odd, Real& even) {
   using namespace d3q19;
   const Real cu = Real(c[q][0]) * u[0] + Real(c[q][1]) * u[1] + Real(c[q][2]) * u[2];
   const Real cF = Real(c[q][0]) * F[0] + Real(c[q][1]) * F[1] + Real(c[q][2]) * F[2];

@@ -1,6 +1,11 @@
 #pragma once
 #include <string_view>
 
+// The per-node functions of a scheme (collide, incoming, complete and their helpers) are forced
+// inline into the sweep: left to GCC's unit-growth budget, solver.cpp's 24 instantiations made
+// the choice flip with unrelated edits (BGK measured 1.45x slower as an out-of-line call).
+#define QS_LBM_KERNEL [[gnu::always_inline]] inline
+
 namespace qs::lbm {
 
 // The physics card every scheme carries; `quicksand schemes` prints it.

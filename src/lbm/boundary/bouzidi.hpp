@@ -22,7 +22,7 @@ struct Bouzidi {
                                    "Bouzidi, Firdaouss & Lallemand 2001, doi:10.1063/1.1399290",
                                    "2 (curved walls)", "small mass leak at curved walls; needs two fluid nodes per link"};
   template <class Real>
-  static inline Real incoming(const Real* A, std::size_t N, const int32_t* nbr, std::size_t n, int q, const Link& l) {
+  QS_LBM_KERNEL static Real incoming(const Real* A, std::size_t N, const int32_t* nbr, std::size_t n, int q, const Link& l) {
     const int i = d3q19::opp[q];  // into the solid
     const Real fi = A[std::size_t(i) * N + n];
     const Real qw = Real(l.qw);

@@ -21,7 +21,7 @@ struct HalfwayBounceBack {
                                    "2 for walls midway between nodes; 1 in the location of curved walls",
                                    "staircase geometry; wall position depends on tau with BGK"};
   template <class Real>
-  static inline Real incoming(const Real* A, std::size_t N, const int32_t* /*nbr*/, std::size_t n, int q,
+  QS_LBM_KERNEL static Real incoming(const Real* A, std::size_t N, const int32_t* /*nbr*/, std::size_t n, int q,
                               const Link& /*l*/) {
     return A[std::size_t(d3q19::opp[q]) * N + n];
   }

@@ -27,7 +27,7 @@ struct Regularized {
   // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1). f: shifted
   // populations; drho: the imposed density minus rho0 = 1.
   template <class Real>
-  static inline void complete(Real* f, Real drho, int side) {
+  QS_LBM_KERNEL static void complete(Real* f, Real drho, int side) {
     using namespace d3q19;
     const int cin = side == 0 ? 1 : -1;  // c_z of the unknowns
     Real K0 = 0, out = 0;

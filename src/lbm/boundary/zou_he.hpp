@@ -20,7 +20,7 @@ struct ZouHe {
   // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1). f: shifted
   // populations; drho: the imposed density minus rho0 = 1.
   template <class Real>
-  static inline void complete(Real* f, Real drho, int side) {
+  QS_LBM_KERNEL static void complete(Real* f, Real drho, int side) {
     const Real K0 = f[0] + f[1] + f[2] + f[3] + f[4] + f[7] + f[8] + f[13] + f[14];
     const Real Nx = Real(0.5) * (f[1] - f[2] + f[7] - f[8] + f[13] - f[14]);
     const Real Ny = Real(0.5) * (f[3] - f[4] + f[7] - f[8] - f[13] + f[14]);

@@ -21,7 +21,7 @@ struct Bgk {
 
   // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
+  QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     const Real om = Real(omega);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     for (int q = 0; q < d3q19::Q; ++q) {

@@ -68,7 +68,7 @@ inline constexpr Basis kBasis = make_basis();
 // x, y, z, (1,1,0), (1,0,1), (0,1,1), (1,-1,0), (1,0,-1), (0,1,-1) in that order. Entries
 // are small integers: the rows cost ~70 additions instead of 19 x 19 multiply-adds.
 template <class Real>
-inline void to_moments(const Real* f, Real* m) {
+QS_LBM_KERNEL void to_moments(const Real* f, Real* m) {
   const Real p1 = f[1] + f[2], p2 = f[3] + f[4], p3 = f[5] + f[6], p4 = f[7] + f[8], p5 = f[9] + f[10],
              p6 = f[11] + f[12], p7 = f[13] + f[14], p8 = f[15] + f[16], p9 = f[17] + f[18];
   const Real d1 = f[1] - f[2], d2 = f[3] - f[4], d3 = f[5] - f[6], d4 = f[7] - f[8], d5 = f[9] - f[10],
@@ -100,7 +100,7 @@ inline void to_moments(const Real* f, Real* m) {
 
 // f_q += sum_k M[k][q] m[k] (M^-1 = M^T D^-1 with the 1/|row|^2 already folded into m).
 template <class Real>
-inline void add_from_moments(const Real* m, Real* f) {
+QS_LBM_KERNEL void add_from_moments(const Real* m, Real* f) {
   f[0] += m[0] - Real(30) * m[1] + Real(12) * m[2];
   const Real ba = m[0] - Real(11) * m[1] - Real(4) * m[2];  // even part shared by axis pairs
   const Real bd = m[0] + Real(8) * m[1] + m[2];             // and by diagonal pairs
@@ -152,7 +152,7 @@ struct Mrt {
 
   // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
+  QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     using namespace d3q19;
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     Real d[Q], src[Q];

@@ -22,7 +22,7 @@ struct Trt {
 
   // f: shifted populations f - w (equilibrium.hpp), drho = rho - 1; u includes the half force.
   template <class Real, bool kForce>
-  inline void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
+  QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     using namespace d3q19;
     const Real op = Real(omega_p), om = Real(omega_m);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];

@@ -84,7 +84,9 @@ TEST(Mrt, SparseTransformsAreTheDenseMatrix) {
     for (int l = 0; l < 19; ++l) {
       int dot = 0;
       for (int q = 0; q < 19; ++q) dot += B.m[k][q] * B.m[l][q];
-      if (k != l) EXPECT_EQ(dot, 0) << k << " " << l;
+      if (k != l) {
+        EXPECT_EQ(dot, 0) << k << " " << l;
+      }
     }
 }
 
