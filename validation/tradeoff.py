@@ -18,9 +18,9 @@ Cases:
   /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30]
 
 Rows of cases not swept in this call are kept from the existing tradeoff.csv. sc runs are capped
-at 20 000 steps, small-30 flows at 30 000: double runs converge well before; float runs that
-stall above the steady tolerance are recorded with converged = False (and never count as an
-accuracy level). The default grid is the subset this 2-core machine affords; --full adds finer
+at 20 000 steps (steady tolerance 1e-7), small-30 flows at 30 000 (1e-6): runs converge well
+before; one that stalls is recorded with converged = False and never counts as an accuracy
+level. Float and double share the tolerance (population shifting keeps float's signal). The default grid is the subset this 2-core machine affords; --full adds finer
 resolutions, tau 0.55-1.5 and every collision x precision family. Timings are one run each:
 relative, not absolute, figures (the machine may be shared).
 """
@@ -39,10 +39,9 @@ COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter"
         "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value"]
 
 
-def run(binary, scene, sets, out, tol_key, steps_key, max_steps):
-    # Steady tolerance per precision: float's windowed residual bottoms out near 1e-7 (round-off),
-    # so 1e-7 would run it to max_steps; 1e-5 leaves ~1e-4 of the drag to come in either.
-    tol = "1e-5" if sets.get("lattice.precision") == "float" else "1e-7"
+def run(binary, scene, sets, out, tol_key, steps_key, max_steps, tol):
+    # One steady tolerance for both precisions: with population shifting (the arrays hold
+    # f - w rho0) float converges to 1e-8 like double (tests/unit/lbm/test_float_shift.cpp).
     cmd = [binary, "run", str(ROOT / scene), "--out", str(out), "--quiet",
            "--set", f"{tol_key}={tol}", "--set", f"{steps_key}={max_steps}"]
     cmd += [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
@@ -91,7 +90,7 @@ def sweep_sc(a, out):
         sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
                 "lattice.precision": p, "geometry.nodes_per_diameter": n}
         j, wall, err = run(a.bin, "scenes/flow/sc-0125.toml", sets, out / "tradeoff_run", "run.tolerance",
-                           "run.max_steps", 20000)
+                           "run.max_steps", 20000, "1e-7")
         if j is None:
             print(f"[sc {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
             continue
@@ -124,7 +123,7 @@ def sweep_small30(a, out):
         sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
                 "lattice.precision": p, "lattice.nodes_per_d_min": n}
         j, wall, err = run(a.bin, "scenes/quick/small-30.toml", sets, out / "tradeoff_run", "flow.tolerance",
-                           "flow.max_steps", 30000)
+                           "flow.max_steps", 30000, "1e-6")
         if j is None:
             print(f"[small30 {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
             if k == 1:
