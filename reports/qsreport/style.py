@@ -45,7 +45,7 @@ def save(fig, path):
     """Write fig as PNG at path (folders made) and close it; returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
+    fig.savefig(path, bbox_inches="tight")
     plt.close(fig)
     return path
 
