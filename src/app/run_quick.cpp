@@ -127,6 +127,14 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["critical_gradient_force_balance"] = R.i_c_force_balance;
   j["relative_difference"] = (R.i_c_intersection - R.i_c_analytic) / R.i_c_analytic;
   j["relative_difference_geometric"] = (R.i_c_intersection - R.i_c_analytic_geometric) / R.i_c_analytic_geometric;
+  if (R.bulk.valid)
+    j["bulk_band"] = {{"z_min", R.bulk.z_lo}, {"z_max", R.bulk.z_hi},
+                      {"rule", "one d_max above the floor to one d_max below the top of the highest grain"},
+                      {"porosity", R.bulk.porosity}, {"gradient_ratio", R.bulk.gradient_ratio},
+                      {"critical_gradient_local", R.bulk.i_c_local}, {"critical_gradient_analytic", R.bulk.i_c_analytic},
+                      {"relative_difference", (R.bulk.i_c_local - R.bulk.i_c_analytic) / R.bulk.i_c_analytic}};
+  else
+    j["bulk_band"] = nullptr;
   j["porosity_lattice"] = R.porosity_lattice;
   j["porosity_geometric"] = R.porosity_geometric;
   j["sample_length"] = R.sample_length;
@@ -180,6 +188,11 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
                 "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f})",
                 R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,
                 R.porosity_lattice, R.i_c_analytic_geometric, R.porosity_geometric);
+  if (R.bulk.valid)
+    progress.line("  bulk band z = {:.3f}-{:.3f} mm: porosity {:.4f}, its gradient {:.4f} x the mean; intersection in the "
+                  "band's gradient {:.4f} vs classical {:.4f} for the band ({:+.2f} %)",
+                  R.bulk.z_lo * 1e3, R.bulk.z_hi * 1e3, R.bulk.porosity, R.bulk.gradient_ratio, R.bulk.i_c_local,
+                  R.bulk.i_c_analytic, 100 * (R.bulk.i_c_local / R.bulk.i_c_analytic - 1));
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
 }
 

@@ -26,6 +26,29 @@ bool line_intersection(const std::vector<double>& a, const std::vector<double>& 
   return true;
 }
 
+BulkBand bulk_band(const std::vector<Vec3>& positions, const std::vector<double>& diameters,
+                   const std::vector<double>& fz, double area, double z_lo, double z_hi, double rho_s,
+                   double rho_w, double g, double i_ref, double i_c_intersection) {
+  BulkBand b;
+  b.z_lo = z_lo;
+  b.z_hi = z_hi;
+  if (!(z_hi > z_lo) || !(area > 0) || !(i_ref > 0)) return b;
+  double solid = 0, force = 0;
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    const double r = 0.5 * diameters[k];
+    const double v = geometry::sphere_volume_in_slab({positions[k], r}, z_lo, z_hi);
+    solid += v;
+    force += fz[k] * v / (4.0 / 3.0 * M_PI * r * r * r);
+  }
+  const double volume = area * (z_hi - z_lo);
+  b.valid = true;
+  b.porosity = 1 - solid / volume;
+  b.gradient_ratio = force / (rho_w * g * i_ref * volume);
+  b.i_c_analytic = (rho_s - rho_w) * (1 - b.porosity) / rho_w;
+  b.i_c_local = i_c_intersection * b.gradient_ratio;
+  return b;
+}
+
 namespace {
 
 void add_stage(QuickResult& r, const std::string& name, const Stopwatch& sw) {
@@ -329,6 +352,17 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   R.i_c_analytic = (sp.rho_s - sp.rho_w) * (1 - R.porosity_lattice) / sp.rho_w;
   R.i_c_analytic_geometric = (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w;
   R.i_c_force_balance = R.i_ref * W_total / R.reference.total[2];
+  {
+    double d_max = 0, top = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      d_max = std::max(d_max, R.diameters[k]);
+      top = std::max(top, R.positions[k][2] + 0.5 * R.diameters[k]);
+    }
+    std::vector<double> fz(N);
+    for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
+    R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, d_max, top - d_max, sp.rho_s, sp.rho_w, sp.g, R.i_ref,
+                       R.i_c_intersection);
+  }
   R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * d_sum / double(N) / sp.nu;
   add_stage(R, "detectors", sw);
   return R;

@@ -72,6 +72,31 @@ struct LinearityCheck {
   long steps = 0;
 };
 
+// Terzaghi's balance is local: a layer goes quick when the hydraulic gradient across it reaches
+// (rho_s - rho_w)(1 - n_layer)/rho_w. A deposited sample is not uniform: its loose free surface
+// (and the floor layer) are more permeable than the bulk, so they take less of the pressure drop
+// than their share of dL, and the bulk's own gradient exceeds the mean gradient dp/(gamma_w dL).
+// The slice lines meet where the bulk layers go quick, so the intersection, read in the mean
+// gradient, falls below the whole-sample classical value by about that ratio. BulkBand measures
+// it: the band from one d_max above the floor to one d_max below the top of the highest grain
+// (the packing measures' band rule), its geometric porosity (exact sphere-slab volumes), and the
+// band's gradient over the mean gradient, from the reference flow's grain forces (each grain's
+// F_z counted by the fraction of its volume inside the band: in a fixed bed the grains carry the
+// whole pressure-gradient force, sum F_z = G V over any volume).
+struct BulkBand {
+  bool valid = false;           // false when the sample is too thin for a band (z_hi <= z_lo)
+  double z_lo = 0, z_hi = 0;    // m
+  double porosity = 0;
+  double gradient_ratio = 0;    // local gradient in the band / mean gradient over dL
+  double i_c_analytic = 0;      // (rho_s - rho_w)(1 - porosity)/rho_w
+  double i_c_local = 0;         // intersection i_c x gradient_ratio: the band's own gradient at the onset
+};
+// positions/diameters/fz per grain (fz of the reference flow at mean gradient i_ref), the
+// sample's horizontal area; the band [z_lo, z_hi].
+BulkBand bulk_band(const std::vector<Vec3>& positions, const std::vector<double>& diameters,
+                   const std::vector<double>& fz, double area, double z_lo, double z_hi, double rho_s,
+                   double rho_w, double g, double i_ref, double i_c_intersection);
+
 struct Stage {
   std::string name;
   double wall_time_s = 0;
@@ -99,6 +124,7 @@ struct QuickResult {
   double i_c_motion = 0, i_c_motion_bracket_lo = 0, i_c_motion_bracket_hi = 0;
   double i_first_grain_motion = -1;  // first ramp gradient at which any grain moved (surface grains)
   double i_c_analytic = 0, i_c_analytic_geometric = 0, i_c_force_balance = 0;
+  BulkBand bulk;
   std::vector<Stage> stages;
 };
 
