@@ -36,6 +36,16 @@ def lines_quick(r):
          f"{fmt(r.get('porosity_lattice'))} / {fmt(r.get('porosity_geometric'))}"),
         ("sample length (m)", fmt(r.get("sample_length"))),
     ]
+    b = r.get("bulk_band")
+    if isinstance(b, dict):
+        out += [("bulk band (m) / its porosity", f"{fmt(b.get('z_min'))}-{fmt(b.get('z_max'))} / {fmt(b.get('porosity'))}"),
+                ("  its hydraulic gradient / the mean gradient", fmt(b.get("gradient_ratio"))),
+                ("  i_c in the band's gradient / band's analytic",
+                 f"{fmt(b.get('critical_gradient_local'))} / {fmt(b.get('critical_gradient_analytic'))} "
+                 f"({fmt(b.get('relative_difference'))})")]
+    st = r.get("stages")
+    if isinstance(st, list) and st:
+        out.append(("stages (s)", ", ".join(f"{s.get('name')} {fmt(s.get('wall_time_s'), '.1f')}" for s in st)))
     lin = r.get("linearity_deviation")
     if isinstance(lin, dict):
         out.append(("linearity deviation (per grain / total)",
