@@ -10,7 +10,7 @@ Cases:
   sc_drag_c0125         simple cubic array, c = 0.125: drag K against Zick & Homsy (4.292)
   packing_permeability  the small-30 deposited packing (scenes/quick/small-30.toml): the
                         permeability of the reference flow against the finest setting swept
-                        (Bouzidi/TRT/double at 16 nodes per d_min); wall time = the LBM stages
+                        (Bouzidi/TRT/double at 24 nodes per d_min); wall time = the LBM stages
   critical_gradient     the same runs: the intersection i_c against the classical value
                         (rho_s - rho_w)(1 - n)/rho_w with that run's lattice porosity;
                         wall time = the whole run (its DEM part, ~8 s, is the same in all)
@@ -18,10 +18,10 @@ Cases:
   /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30]
 
 Rows of cases not swept in this call are kept from the existing tradeoff.csv. sc runs are capped
-at 20 000 steps (steady tolerance 1e-7), small-30 flows at 30 000 (1e-6): runs converge well
+at 20 000 steps x max(1, 0.5/(tau - 1/2)) (steady tolerance 1e-7), small-30 flows at 60 000 (1e-6): runs converge well
 before; one that stalls is recorded with converged = False and never counts as an accuracy
 level. Float and double share the tolerance (population shifting keeps float's signal). The default grid is the subset this 2-core machine affords; --full adds finer
-resolutions, tau 0.55-1.5 and every collision x precision family. Timings are one run each:
+resolutions for the packing, tau 0.55-1.5 at every resolution and every collision x precision family. Timings are one run each:
 relative, not absolute, figures (the machine may be shared).
 """
 import argparse
@@ -80,17 +80,26 @@ def summarize(rows):
 
 
 def sweep_sc(a, out):
-    npd = [6, 8, 12, 16, 24, 32] if a.full else [6, 8, 12, 16]
-    taus = [0.55, 0.8, 1.0, 1.5] if a.full else [1.0]
-    grid = list(itertools.product(["halfway_bounce_back", "bouzidi"], ["bgk", "trt", "mrt"], taus,
-                                  ["double", "float"], npd))
+    """Every solid x collision x precision at tau 1 over 6-32 nodes per diameter, and tau 0.55,
+    0.8 and 1.5 (double) at 12 and 16 nodes: the tau dependence of BGK and MRT against TRT's
+    tau-independent steady state. Low tau costs steps like 1/(tau - 1/2), hence the subset;
+    --full sweeps every tau at every resolution."""
+    solids, colls = ["halfway_bounce_back", "bouzidi"], ["bgk", "trt", "mrt"]
+    if a.full:
+        grid = list(itertools.product(solids, colls, [0.55, 0.8, 1.0, 1.5], ["double", "float"],
+                                      [6, 8, 12, 16, 24, 32]))
+    else:
+        grid = list(itertools.product(solids, colls, [1.0], ["double", "float"], [6, 8, 12, 16, 24, 32]))
+        grid += list(itertools.product(solids, colls, [0.55, 0.8, 1.5], ["double"], [12, 16]))
     rows = []
     for k, (sb, c, tau, p, n) in enumerate(grid, 1):
         setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
         sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
                 "lattice.precision": p, "geometry.nodes_per_diameter": n}
+        # The diffusion time grows like 1/(tau - 1/2): the step cap with it.
+        cap = int(20000 * max(1.0, 0.5 / (tau - 0.5)))
         j, wall, err = run(a.bin, "scenes/flow/sc-0125.toml", sets, out / "tradeoff_run", "run.tolerance",
-                           "run.max_steps", 20000, "1e-7")
+                           "run.max_steps", cap, "1e-7")
         if j is None:
             print(f"[sc {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
             continue
@@ -103,7 +112,10 @@ def sweep_sc(a, out):
     return rows
 
 
-SMALL30_REF = ("bouzidi", "trt", 1.0, "double", 16)
+# The packing's reference: Bouzidi/TRT/double at 24 nodes per d_min (11 min on 2 cores). Against
+# it, 12 and 16 nodes extrapolate (order 2, Richardson) to a limit 3 % below it: the errors of the
+# table are against the finest run, as the issue asks, and say so.
+SMALL30_REF = ("bouzidi", "trt", 1.0, "double", 24)
 
 
 def sweep_small30(a, out):
@@ -117,13 +129,23 @@ def sweep_small30(a, out):
         fams = [("halfway_bounce_back", "trt", 1.0, "double"), ("bouzidi", "trt", 1.0, "double"),
                 ("halfway_bounce_back", "mrt", 1.0, "double"), ("halfway_bounce_back", "trt", 1.0, "float")]
     grid = [SMALL30_REF] + [f + (n,) for f in fams for n in (4, 6, 8, 12)]
+    grid += [("halfway_bounce_back", "trt", 1.0, "double", 16), ("bouzidi", "trt", 1.0, "double", 16)]
     runs = []
     for k, (sb, c, tau, p, n) in enumerate(grid, 1):
         setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
         sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
                 "lattice.precision": p, "lattice.nodes_per_d_min": n}
+        if k == 1 and a.small30_reference:  # an earlier run of the reference setting, reused
+            j = json.loads(Path(a.small30_reference).read_text())
+            lat = j["lattice"]
+            if (lat["solid_boundary"], lat["collision"], float(lat["tau"]), lat["precision"],
+                    float(lat["nodes_per_d_min"])) != (sb, c, tau, p, float(n)):
+                raise SystemExit(f"tradeoff: {a.small30_reference} is not a run of {setting}")
+            runs.append(((sb, c, tau, p, n), setting, j))
+            print(f"[small30 1/{len(grid)}] {setting}: reused {a.small30_reference}", file=sys.stderr)
+            continue
         j, wall, err = run(a.bin, "scenes/quick/small-30.toml", sets, out / "tradeoff_run", "flow.tolerance",
-                           "flow.max_steps", 30000, "1e-6")
+                           "flow.max_steps", 60000, "1e-6")
         if j is None:
             print(f"[small30 {k}/{len(grid)}] {setting}: {err}", file=sys.stderr)
             if k == 1:
@@ -160,6 +182,8 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
     ap.add_argument("--cases", default="sc,small30", help="case groups to sweep: sc, small30 (comma-separated)")
     ap.add_argument("--summarize", action="store_true", help="only summarize an existing tradeoff.csv")
+    ap.add_argument("--small30-reference", metavar="RESULT_JSON",
+                    help="result.json of an earlier run of the small-30 reference setting, instead of running it")
     a = ap.parse_args(argv)
     out = Path(a.out)
     if a.summarize:
