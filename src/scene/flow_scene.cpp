@@ -6,9 +6,9 @@
 namespace qs::scene {
 
 AccuracyPreset accuracy_preset(const std::string& name) {
-  if (name == "fast") return {name, "halfway_bounce_back", 8};
-  if (name == "balanced") return {name, "bouzidi", 12};
-  if (name == "accurate") return {name, "bouzidi", 32};
+  if (name == "fast") return {name, "halfway_bounce_back", 8, 8};
+  if (name == "balanced") return {name, "bouzidi", 12, 16};
+  if (name == "accurate") return {name, "bouzidi", 32, 32};
   return {};
 }
 
@@ -59,8 +59,8 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
     const auto b = r.numbers("geometry.box", "m", Range::positive());
     if (b.size() != 3) r.fail("geometry.box", "expected [lx, ly, lz] in m, each > 0");
     g.box = {b[0], b[1], b[2]};
-    g.nodes_per_d_min = s.lattice.accuracy.nodes > 0
-                            ? r.number("geometry.nodes_per_d_min", s.lattice.accuracy.nodes, "", Range::closed(2, 10000))
+    g.nodes_per_d_min = s.lattice.accuracy.nodes_packing > 0
+                            ? r.number("geometry.nodes_per_d_min", s.lattice.accuracy.nodes_packing, "", Range::closed(2, 10000))
                             : r.number("geometry.nodes_per_d_min", "", Range::closed(2, 10000));
   }
   s.drive.pressure_drop = r.optional_number("drive.pressure_drop", "Pa", Range::non_negative());

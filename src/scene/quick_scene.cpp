@@ -25,7 +25,7 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   s.slices = read_slices(r);
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
-  if (s.lattice.accuracy.nodes > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes;
+  if (s.lattice.accuracy.nodes_packing > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes_packing;
   s.nodes_per_d_min = r.number("lattice.nodes_per_d_min", s.nodes_per_d_min, "", Range::closed(2, 1000));
   s.i_max = r.number("gradient.max", s.i_max, "", Range::positive());
   s.i_steps = int(r.integer("gradient.steps", s.i_steps, Range::closed(3, 100000)));

@@ -25,6 +25,24 @@ TEST(FlowScene, AccuracyPresetSetsBoundaryAndResolution) {
   EXPECT_EQ(s.geometry.nodes_per_diameter, 12);
 }
 
+TEST(FlowScene, PackingsGetThePackingResolution) {
+  // The packing's permeability converges more slowly than the sphere array's drag: balanced is
+  // 12 nodes per diameter on an array but 16 per d_min on a packing (flow_scene.hpp).
+  auto r = Reader::from_string(R"(kind = "flow"
+[geometry]
+type = "packing"
+file = "spheres.csv"
+box = [1e-3, 1e-3, 1e-3]
+[drive]
+pressure_drop = 1e-4
+[lattice]
+accuracy = "balanced"
+)");
+  const auto s = read_flow_scene(r, kNames);
+  EXPECT_EQ(s.lattice.solid_boundary, "bouzidi");
+  EXPECT_EQ(s.geometry.nodes_per_d_min, 16);
+}
+
 TEST(FlowScene, ExplicitKeysOverrideThePreset) {
   auto r2 = Reader::from_string(std::string(R"(kind = "flow"
 [geometry]
