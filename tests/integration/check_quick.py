@@ -100,4 +100,10 @@ check("intersection vs bottom slice", abs(j["critical_gradient"] / bottom - 1) <
 print("INFO detectors: intersection {:.4f}, zero crossing {:.4f}, motion {:.4f}; classical {:.4f} (lattice n), "
       "{:.4f} (geometric n)".format(j["critical_gradient"], j["critical_gradient_zero_crossing"],
                                     j["critical_gradient_motion"], j["critical_gradient_analytic"], ic))
+b = j.get("bulk_band")
+if b:
+    print("INFO bulk band {:.3f}-{:.3f} mm: porosity {:.4f}, gradient {:.4f} x the mean; intersection in the band's "
+          "gradient {:.4f} vs classical {:.4f} for the band ({:+.2%})".format(
+              1e3 * b["z_min"], 1e3 * b["z_max"], b["porosity"], b["gradient_ratio"], b["critical_gradient_local"],
+              b["critical_gradient_analytic"], b["relative_difference"]))
 sys.exit(1 if failures else 0)
