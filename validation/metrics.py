@@ -308,6 +308,15 @@ def effective_stress_zero(z0, z1, forces, i_ref):
     return i_ref * w / up
 
 
+def bulk_band_line(b):
+    """One line on result.json's bulk_band (docs/results.md): the band's porosity, its gradient
+    over the mean one, and the intersection read in it against the band's classical value."""
+    return (f"bulk band z {1e3 * b['z_min']:.3f}-{1e3 * b['z_max']:.3f} mm: porosity {b['porosity']:.4f}, "
+            f"gradient {b['gradient_ratio']:.4f} x the mean; intersection in the band's gradient "
+            f"{b['critical_gradient_local']:.4f} vs classical {b['critical_gradient_analytic']:.4f} for the band "
+            f"({100 * b['relative_difference']:+.2f} %)")
+
+
 def quick_condition_checks(result, run_dir, args):
     """The quick-condition pipeline against the momentum balance and Terzaghi's effective stress
     (tests/integration/check_quick.py's formulas):
@@ -346,12 +355,8 @@ def quick_condition_checks(result, run_dir, args):
             f"{result['critical_gradient_analytic']:.4f} (lattice n); intersection/classical - 1 = "
             f"{result['critical_gradient'] / ic - 1:+.4f}")
     notes = [line]
-    b = result.get("bulk_band")
-    if b:  # not gated: how much of the gap is the bulk's own gradient (docs/results.md, bulk_band)
-        notes.append(f"bulk band z {1e3 * b['z_min']:.3f}-{1e3 * b['z_max']:.3f} mm: porosity {b['porosity']:.4f}, "
-                     f"gradient {b['gradient_ratio']:.4f} x the mean; intersection in the band's gradient "
-                     f"{b['critical_gradient_local']:.4f} vs classical {b['critical_gradient_analytic']:.4f} for the band "
-                     f"({100 * b['relative_difference']:+.2f} %)")
+    if result.get("bulk_band"):  # not gated: how much of the gap is the bulk's own gradient
+        notes.append(bulk_band_line(result["bulk_band"]))
     if "tol_classical" in args:
         checks.append(_chk("intersection vs classical i_c (geometric n)", result["critical_gradient"], ic,
                            float(args["tol_classical"]), args.get("classical_why", "")))

@@ -127,12 +127,13 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["critical_gradient_force_balance"] = R.i_c_force_balance;
   j["relative_difference"] = (R.i_c_intersection - R.i_c_analytic) / R.i_c_analytic;
   j["relative_difference_geometric"] = (R.i_c_intersection - R.i_c_analytic_geometric) / R.i_c_analytic_geometric;
+  const double bulk_difference = R.bulk.valid ? R.bulk.i_c_local / R.bulk.i_c_analytic - 1 : 0.0;
   if (R.bulk.valid)
     j["bulk_band"] = {{"z_min", R.bulk.z_lo}, {"z_max", R.bulk.z_hi},
                       {"rule", "one d_max above the floor to one d_max below the top of the highest grain"},
                       {"porosity", R.bulk.porosity}, {"gradient_ratio", R.bulk.gradient_ratio},
                       {"critical_gradient_local", R.bulk.i_c_local}, {"critical_gradient_analytic", R.bulk.i_c_analytic},
-                      {"relative_difference", (R.bulk.i_c_local - R.bulk.i_c_analytic) / R.bulk.i_c_analytic}};
+                      {"relative_difference", bulk_difference}};
   else
     j["bulk_band"] = nullptr;
   j["porosity_lattice"] = R.porosity_lattice;
@@ -192,7 +193,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
     progress.line("  bulk band z = {:.3f}-{:.3f} mm: porosity {:.4f}, its gradient {:.4f} x the mean; intersection in the "
                   "band's gradient {:.4f} vs classical {:.4f} for the band ({:+.2f} %)",
                   R.bulk.z_lo * 1e3, R.bulk.z_hi * 1e3, R.bulk.porosity, R.bulk.gradient_ratio, R.bulk.i_c_local,
-                  R.bulk.i_c_analytic, 100 * (R.bulk.i_c_local / R.bulk.i_c_analytic - 1));
+                  R.bulk.i_c_analytic, 100 * bulk_difference);
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
 }
 

@@ -79,7 +79,8 @@ struct LinearityCheck {
 // The slice lines meet where the bulk layers go quick, so the intersection, read in the mean
 // gradient, falls below the whole-sample classical value by about that ratio. BulkBand measures
 // it: the band from one d_max above the floor to one d_max below the top of the highest grain
-// (the packing measures' band rule), its geometric porosity (exact sphere-slab volumes), and the
+// (YADE's band rule, as in reference_cases/yade/packing and the Carman-Kozeny cases; not
+// dem::measure_packing's, which stops d_max below the mean free surface), its geometric porosity (exact sphere-slab volumes), and the
 // band's gradient over the mean gradient, from the reference flow's grain forces (each grain's
 // F_z counted by the fraction of its volume inside the band: in a fixed bed the grains carry the
 // whole pressure-gradient force, sum F_z = G V over any volume).

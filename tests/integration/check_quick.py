@@ -29,7 +29,7 @@ from pathlib import Path
 
 root = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(root / "validation"))
-from metrics import effective_stress_zero  # noqa: E402  (the one implementation, shared with the harness)
+from metrics import bulk_band_line, effective_stress_zero  # noqa: E402  (the one implementation, shared with the harness)
 binary = sys.argv[1] if len(sys.argv) > 1 else str(root / "build/bin/quicksand")
 # Tolerances (relative), each with its reason:
 HYDROSTATIC = 0.02   # DEM equilibrium tolerance (unbalanced force ratio 1e-3) on slice averages
@@ -100,10 +100,6 @@ check("intersection vs bottom slice", abs(j["critical_gradient"] / bottom - 1) <
 print("INFO detectors: intersection {:.4f}, zero crossing {:.4f}, motion {:.4f}; classical {:.4f} (lattice n), "
       "{:.4f} (geometric n)".format(j["critical_gradient"], j["critical_gradient_zero_crossing"],
                                     j["critical_gradient_motion"], j["critical_gradient_analytic"], ic))
-b = j.get("bulk_band")
-if b:
-    print("INFO bulk band {:.3f}-{:.3f} mm: porosity {:.4f}, gradient {:.4f} x the mean; intersection in the band's "
-          "gradient {:.4f} vs classical {:.4f} for the band ({:+.2%})".format(
-              1e3 * b["z_min"], 1e3 * b["z_max"], b["porosity"], b["gradient_ratio"], b["critical_gradient_local"],
-              b["critical_gradient_analytic"], b["relative_difference"]))
+if j.get("bulk_band"):
+    print("INFO " + bulk_band_line(j["bulk_band"]))
 sys.exit(1 if failures else 0)
