@@ -49,11 +49,11 @@ def draw(run_dir, result, out_dir):
     i_end = max(f["i"].max() for f in fits)
     for k, f in enumerate(fits):
         c = style.color(k)
-        n = f["points_used"]
-        ax.plot(f["i"][:n], f["y"][:n], "o", color=c, ms=4,
+        m = f["mask"]
+        ax.plot(f["i"][m], f["y"][m], "o", color=c, ms=4,
                 label=f"slice {f['slice']}: z = {f['z_min'] * mm:.2f}–{f['z_max'] * mm:.2f} mm")
-        ax.plot(f["i"][n:], f["y"][n:], "o", mfc="none", color=c, ms=4, alpha=0.7)
-        x_line = np.array([0.0, inter[0] if inter else f["i"][n - 1]]) * np.array([1.0, 1.06])
+        ax.plot(f["i"][~m], f["y"][~m], "o", mfc="none", color=c, ms=4, alpha=0.7)
+        x_line = np.array([0.0, inter[0] if inter else f["i"][m].max()]) * np.array([1.0, 1.06])
         ax.plot(x_line, f["intercept"] + f["slope"] * x_line, "-", color=c, lw=1.0, alpha=0.9)
     if inter:
         ax.plot([inter[0]], [inter[1]], "*", color="k", mec="w", mew=0.8, ms=13, zorder=6,
@@ -61,7 +61,7 @@ def draw(run_dir, result, out_dir):
     if ic:
         ax.axvline(ic, color="k", ls="--", lw=1.1, label=rf"classical $i_c = (\rho_s-\rho_w)(1-n)/\rho_w$ = {ic:.3f}")
     ax.axhline(0.0, color="0.4", lw=0.6)
-    ax.plot([], [], "o", mfc="none", color="0.4", ms=4, label="not fitted (beyond the linear branch)")
+    ax.plot([], [], "o", mfc="none", color="0.4", ms=4, label="not fitted (grains moving or not settled)")
     ax.set_xlim(0, i_end * 1.02)
     ax.set_xlabel(r"hydraulic gradient $i = \Delta p\,/\,(\gamma_w \Delta L)$ (–)")
     ax.set_ylabel(r"$\sigma_{zz}\,/\,\sigma_{zz}$(bottom slice, $i = 0$) (–)")

@@ -34,8 +34,17 @@ def lines_quick(r):
         ("relative difference simulated / analytic", fmt(r.get("relative_difference"))),
         ("porosity (lattice / geometric)",
          f"{fmt(r.get('porosity_lattice'))} / {fmt(r.get('porosity_geometric'))}"),
-        ("sample length (m)", fmt(r.get("sample_length"))),
+        ("sample length dL (m)", fmt(r.get("sample_length"))),
     ]
+    smp = r.get("sample")
+    if isinstance(smp, dict):
+        surf = smp.get("surface") or {}
+        out += [("  dL is", "the mean free surface" if smp.get("top") == "mean_surface" else "the top of the highest grain"),
+                ("  free surface mean / rms roughness (m)", f"{fmt(surf.get('mean'))} / {fmt(surf.get('rms'))}"),
+                ("  top of the highest grain (m)", fmt(smp.get("grain_top"))),
+                ("  grains' volume above dL", fmt(smp.get("solid_fraction_above")))]
+    out += [("seepage force = weight: sample / every grain",
+             f"{fmt(r.get('critical_gradient_force_balance'))} / {fmt(r.get('critical_gradient_assembly_balance'))}")]
     b = r.get("bulk_band")
     if isinstance(b, dict):
         out += [("bulk band (m) / its porosity", f"{fmt(b.get('z_min'))}-{fmt(b.get('z_max'))} / {fmt(b.get('porosity'))}"),

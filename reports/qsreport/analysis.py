@@ -54,21 +54,29 @@ def intersection(intercepts, slopes):
 
 
 def fit_slices(stress, slice_fits=None):
-    """Fit every slice through its first points_used points (from result.json's slice_fits where
-    given, else default_points_used). Returns list of dicts and the intersection."""
+    """Fit every slice through the points stress.csv marks `fitted` (static and converged), or
+    where that column is absent (older runs) through its first points_used points (from
+    result.json's slice_fits where given, else default_points_used). Returns list of dicts and
+    the intersection."""
     given = {int(f["slice"]): f for f in (slice_fits or []) if "slice" in f}
     fits = []
     for k, i, y, z0, z1 in slice_series(stress):
         n = int(given[k]["points_used"]) if k in given and "points_used" in given[k] else None
-        fallback = n is None
-        if fallback:
-            n = default_points_used(y)
-        a, b = fit_line(i[:n], y[:n])
+        fallback = n is None and "fitted" not in stress
+        if "fitted" in stress:
+            m = stress["slice"] == k
+            mask = stress["fitted"][m][np.argsort(stress["i"][m], kind="stable")] == 1
+            n = int(mask.sum())
+        else:
+            if fallback:
+                n = default_points_used(y)
+            mask = np.arange(len(i)) < n
+        a, b = fit_line(i[mask], y[mask])
         # `used: false` (the solver's rule: a slice nearly empty at rest) keeps it out of the
         # intersection, as in the solver; its line is still drawn.
         used = bool(given[k].get("used", True)) if k in given else True
         fits.append({"slice": k, "z_min": z0, "z_max": z1, "intercept": a, "slope": b,
-                     "points_used": n, "fallback": fallback, "i": i, "y": y, "used": used})
+                     "points_used": n, "fallback": fallback, "i": i, "y": y, "used": used, "mask": mask})
     inc = [f for f in fits if f["used"]]
     return fits, intersection([f["intercept"] for f in inc], [f["slope"] for f in inc])
 

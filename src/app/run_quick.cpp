@@ -67,6 +67,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.nu = sc.fluid.kinematic_viscosity;
   q.g = sc.gravity.g;
   q.slices = sc.slices.count;
+  q.sample_top = sc.sample_top == "highest_grain" ? coupling::SampleTop::highest_grain : coupling::SampleTop::mean_surface;
   q.nodes_per_d_min = sc.nodes_per_d_min;
   warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   q.buffer_nodes = sc.buffer_nodes;
@@ -107,12 +108,12 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
                        F[2] / R.submerged_weight[k]);
     }
     std::ofstream s(opt.out_dir / "stress.csv");
-    s << "i,slice,z_min,z_max,sigma_zz,sigma_zz_normalized,weight_above,moving\n";
+    s << "i,slice,z_min,z_max,sigma_zz,sigma_zz_normalized,weight_above,moving,fitted\n";
     for (const auto& p : R.ramp)
       for (std::size_t k = 0; k < p.stress.size(); ++k)
-        s << fmt::format("{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.i, k, p.stress[k].z_min,
+        s << fmt::format("{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{}\n", p.i, k, p.stress[k].z_min,
                          p.stress[k].z_max, p.stress[k].sigma_zz, p.stress[k].sigma_zz / R.sigma_bottom_0,
-                         p.stress[k].weight_above, p.moving ? 1 : 0);
+                         p.stress[k].weight_above, p.moving ? 1 : 0, p.fitted ? 1 : 0);
   }
   io::Json j = result_header("quick_condition", sc.name, opt);
   j["critical_gradient"] = R.i_c_intersection;
@@ -125,6 +126,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["first_grain_motion_gradient"] = R.i_first_grain_motion;
   j["critical_gradient_analytic_geometric"] = R.i_c_analytic_geometric;
   j["critical_gradient_force_balance"] = R.i_c_force_balance;
+  j["critical_gradient_assembly_balance"] = R.i_c_assembly_balance;
   j["relative_difference"] = (R.i_c_intersection - R.i_c_analytic) / R.i_c_analytic;
   j["relative_difference_geometric"] = (R.i_c_intersection - R.i_c_analytic_geometric) / R.i_c_analytic_geometric;
   const double bulk_difference = R.bulk.valid ? R.bulk.i_c_local / R.bulk.i_c_analytic - 1 : 0.0;
@@ -140,6 +142,13 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["porosity_geometric"] = R.porosity_geometric;
   j["sample_length"] = R.sample_length;
   j["sample_area"] = R.area;
+  j["sample"] = {{"top", sc.sample_top},
+                 {"length", R.sample_length},
+                 {"grain_top", R.grain_top},
+                 {"surface", {{"mean", R.surface.mean}, {"rms", R.surface.rms}, {"min", R.surface.min},
+                              {"max", R.surface.max}, {"samples_per_side", R.surface.samples_per_side}}},
+                 {"solid_fraction_above", R.solid_above_sample},
+                 {"submerged_weight", R.submerged_weight_sample}};
   j["grains"] = R.positions.size();
   j["grains_source"] = sc.grains_file ? sc.grains_file->string() : "deposited (placement " + sc.grains.placement + ")";
   j["contact_scheme"] = sc.contact.scheme;
@@ -171,7 +180,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["slice_fits"] = fits;
   io::Json ramp = io::Json::array();
   for (const auto& p : R.ramp)
-    ramp.push_back({{"i", p.i}, {"moving", p.moving}, {"lifted_fraction", p.lifted_fraction}, {"converged", p.converged}, {"max_displacement", p.max_displacement},
+    ramp.push_back({{"i", p.i}, {"moving", p.moving}, {"lifted_fraction", p.lifted_fraction}, {"converged", p.converged}, {"fitted", p.fitted}, {"max_displacement", p.max_displacement},
                     {"dem_steps", p.dem_steps}, {"hydrodynamic_force_z", p.total_force_z}});
   j["ramp"] = ramp;
   j["lattice"] = {{"collision", sc.lattice.collision}, {"tau", sc.lattice.tau}, {"magic", sc.lattice.magic},
@@ -186,9 +195,12 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["wall_time_s"] = total.seconds();
   io::write_json(opt.out_dir / "result.json", j);
   progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
-                "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f})",
+                "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f}); intersection/classical - 1 = {:+.2f} %",
                 R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,
-                R.porosity_lattice, R.i_c_analytic_geometric, R.porosity_geometric);
+                R.porosity_lattice, R.i_c_analytic_geometric, R.porosity_geometric,
+                100 * (R.i_c_intersection / R.i_c_analytic - 1));
+  progress.line("  seepage force = submerged weight at i = {:.4f} (the sample's, below dL) and {:.4f} (every grain's)",
+                R.i_c_force_balance, R.i_c_assembly_balance);
   if (R.bulk.valid)
     progress.line("  bulk band z = {:.3f}-{:.3f} mm: porosity {:.4f}, its gradient {:.4f} x the mean; intersection in the "
                   "band's gradient {:.4f} vs classical {:.4f} for the band ({:+.2f} %)",

@@ -1,5 +1,6 @@
 #include "coupling/fixed_bed.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -57,17 +58,18 @@ FixedBed::FixedBed(FixedBedSpec spec)
 
 double FixedBed::lattice_porosity(double z0, double z1) const {
   const auto& g = spec_.grid;
-  std::size_t fluid = 0, all = 0;
+  double fluid = 0, all = 0;
   for (int k = 0; k < g.nz; ++k) {
-    const double z = g.node(0, 0, k)[2];
-    if (z < z0 || z >= z1) continue;
+    const double zc = g.node(0, 0, k)[2];
+    const double w = std::max(0.0, std::min(z1, zc + 0.5 * g.dx) - std::max(z0, zc - 0.5 * g.dx)) / g.dx;
+    if (w <= 0) continue;
+    std::size_t f = 0;
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        ++all;
-        fluid += solid_[i + std::size_t(g.nx) * (j + std::size_t(g.ny) * k)] < 0;
-      }
+      for (int i = 0; i < g.nx; ++i) f += solid_[i + std::size_t(g.nx) * (j + std::size_t(g.ny) * k)] < 0;
+    fluid += w * double(f);
+    all += w * double(g.nx) * g.ny;
   }
-  return all ? double(fluid) / double(all) : 1.0;
+  return all > 0 ? fluid / all : 1.0;
 }
 
 FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {

@@ -62,7 +62,9 @@ class FixedBed {
   const Units& units() const { return units_; }
   const lbm::Topology& topology() const { return *topo_; }
   const FixedBedSpec& spec() const { return spec_; }
-  // Fluid fraction of the lattice between two heights (cells whose node lies inside).
+  // Fluid fraction of the lattice between two heights: fluid cells over all cells, each layer of
+  // cells weighted by the part of its thickness inside [z0, z1] (a height between two node layers
+  // counts the layer it cuts in proportion).
   double lattice_porosity(double z0, double z1) const;
   // Solves from the current state (a warm start when called again) at gradient G (Pa/m).
   FixedBedSolution solve(double gradient, Progress& progress);

@@ -115,9 +115,27 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
                    rel0.steps, rel0.final.unbalanced_force_ratio);
   sim.set_reference();
   const double H = sim.top();
+  R.grain_top = H;
   R.positions = sim.wrapped_positions();
+  R.area = sp.box.lx * sp.box.ly;
+  std::vector<geometry::Sphere> spheres;
+  for (std::size_t k = 0; k < N; ++k) spheres.push_back({R.positions[k], R.diameters[k] / 2});
+  // The surface sampled at d_min/32: its mean converges as the spacing squared away from the
+  // grains' rims, 1e-4 d_min here.
+  R.surface = geometry::surface_profile(spheres, sp.box.lx, sp.box.ly, d_min / 32);
+  R.sample_length = sp.sample_top == SampleTop::mean_surface ? R.surface.mean : H;
+  double solid_in = 0;
+  for (const auto& s : spheres) solid_in += geometry::sphere_volume_in_slab(s, 0.0, R.sample_length);
+  R.solid_above_sample = 1 - solid_in / vol;
+  R.submerged_weight_sample = (sp.rho_s - sp.rho_w) * sp.g * solid_in;
+  R.porosity_geometric = 1 - solid_in / (R.area * R.sample_length);
   add_stage(R, "dem_rest", sw);
-  pr.line("  sample at rest: {} grains, top at {:.4g} mm ({} DEM steps)", N, H * 1e3, rel0.steps);
+  pr.line("  sample at rest: {} grains, top of the highest at {:.4g} mm ({} DEM steps); free surface at {:.4g} mm "
+          "(mean, rms roughness {:.3g} mm)",
+          N, H * 1e3, rel0.steps, R.surface.mean * 1e3, R.surface.rms * 1e3);
+  pr.line("  sample length dL = {:.4g} mm ({}): {:.2f} % of the grains' volume above it",
+          R.sample_length * 1e3, sp.sample_top == SampleTop::mean_surface ? "mean free surface" : "top of the highest grain",
+          100 * R.solid_above_sample);
 
   // ---- 2. the lattice: the sample slab [0, dL) between fluid layers, Zou-He faces
   sw = Stopwatch();
@@ -134,10 +152,12 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   grid.nz = n_slab + 2 * b;
   grid.origin = Vec3(0, 0, -b * grid.dx);
   grid.periodic = {true, true, false};
-  R.sample_length = n_slab * grid.dx;
-  R.area = sp.box.lx * sp.box.ly;
+  // The drive (a body force over the slab [0, n_slab dx), which holds every grain) is set so that
+  // the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
+  const double slab_length = n_slab * grid.dx;
+  const double to_slab = R.sample_length / slab_length;
   FixedBedSpec fb;
-  for (std::size_t k = 0; k < N; ++k) fb.spheres.push_back({R.positions[k], R.diameters[k] / 2});
+  fb.spheres = spheres;
   fb.grid = grid;
   fb.slab_lo = b;
   fb.slab_hi = b + n_slab;
@@ -149,11 +169,10 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   FixedBed bed(std::move(fb));
   R.units = bed.units();
   R.porosity_lattice = bed.lattice_porosity(0.0, R.sample_length);
-  R.porosity_geometric = 1 - vol / (R.area * R.sample_length);
   add_stage(R, "lattice", sw);
-  pr.line("  lattice {} x {} x {} ({} fluid nodes), dx = {:.4g} m ({:.1f} nodes per d_min), dL = {:.4g} mm, "
-          "porosity {:.4f} (lattice) {:.4f} (geometric)",
-          grid.nx, grid.ny, grid.nz, bed.topology().size(), grid.dx, d_min / grid.dx, R.sample_length * 1e3,
+  pr.line("  lattice {} x {} x {} ({} fluid nodes), dx = {:.4g} m ({:.1f} nodes per d_min), slab {:.4g} mm; "
+          "sample porosity {:.4f} (lattice) {:.4f} (geometric)",
+          grid.nx, grid.ny, grid.nz, bed.topology().size(), grid.dx, d_min / grid.dx, slab_length * 1e3,
           R.porosity_lattice, R.porosity_geometric);
 
   // ---- 3. seepage forces at the reference gradient, and the proportionality check
@@ -162,10 +181,11 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   // is linear, so the reference is solved at a gradient small enough for that bound to be
   // `reference_density_variation`, and the ramp scales it.
   sw = Stopwatch();
-  R.i_ref = sp.i_ref > 0 ? sp.i_ref
-                         : bed.units().force_density_to_si(sp.reference_density_variation / (3.0 * n_slab)) / gamma_w;
+  R.i_ref = sp.i_ref > 0
+                ? sp.i_ref
+                : bed.units().force_density_to_si(sp.reference_density_variation / (3.0 * n_slab)) / (gamma_w * to_slab);
   pr.line("  lbm at the reference gradient i = {:.4g}", R.i_ref);
-  R.reference = bed.solve(R.i_ref * gamma_w, pr);
+  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr);
   if (!R.reference.converged)
     Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps",
                    R.reference.steps, R.reference.residual);
@@ -177,7 +197,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   for (double factor : sp.linearity_factors) {
     const double i = factor * R.i_ref;
     pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
-    const auto s = bed.solve(i * gamma_w, pr);
+    const auto s = bed.solve(i * gamma_w * to_slab, pr);
     LinearityCheck c;
     c.i = i;
     c.steps = s.steps;
@@ -215,7 +235,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   auto forces_at = [&](double i) {
     std::vector<Vec3> f(N);
     if (sp.recompute_forces && i > 0) {
-      const auto s = bed.solve(i * gamma_w, pr);
+      const auto s = bed.solve(i * gamma_w * to_slab, pr);
       for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + s.force[k];
     } else {
       for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + (i / R.i_ref) * R.reference.force[k];
@@ -252,10 +272,10 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     p.lifted_fraction = lifted(s);
     p.moving = p.lifted_fraction > sp.bulk_fraction;
     if (!p.moving) {
-      p.stress = s.stress_profile(sp.slices, 0.0, H);
+      p.stress = s.stress_profile(sp.slices, 0.0, R.sample_length);
     } else {
       std::vector<std::vector<dem::SliceStress>> samples;
-      s.run(sp.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp.slices, 0.0, H)); },
+      s.run(sp.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp.slices, 0.0, R.sample_length)); },
             std::max<long long>(1, sp.window_steps / 200));
       p.dem_steps += sp.window_steps;
       p.max_displacement = s.max_displacement();
@@ -304,12 +324,15 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     R.i_c_motion_bracket_hi = hi;
     R.i_c_motion = 0.5 * (lo + hi);
   }
-  // Linear fits of the normalized slice stresses over the static points.
+  // Linear fits of the normalized slice stresses over the linear part of the ramp: the points at
+  // which the relaxation reached equilibrium. A point that hit the relaxation cap has grains on
+  // the move (the surface's, or a creeping bulk): its stress is a snapshot of a transient.
+  for (auto& p : R.ramp) p.fitted = !p.moving && p.converged;
   std::vector<double> A, B, zeros;
   for (int s = 0; s < sp.slices; ++s) {
     std::vector<double> x, y;
     for (const auto& p : R.ramp)
-      if (!p.moving) {
+      if (p.fitted) {
         x.push_back(p.i);
         y.push_back(p.stress[std::size_t(s)].sigma_zz / R.sigma_bottom_0);
       }
@@ -351,7 +374,8 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   }
   R.i_c_analytic = (sp.rho_s - sp.rho_w) * (1 - R.porosity_lattice) / sp.rho_w;
   R.i_c_analytic_geometric = (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w;
-  R.i_c_force_balance = R.i_ref * W_total / R.reference.total[2];
+  R.i_c_force_balance = R.i_ref * R.submerged_weight_sample / R.reference.total[2];
+  R.i_c_assembly_balance = R.i_ref * W_total / R.reference.total[2];
   {
     double d_max = 0, top = 0;
     for (std::size_t k = 0; k < N; ++k) {

@@ -10,10 +10,24 @@
 #include "core/types.hpp"
 #include "coupling/fixed_bed.hpp"
 #include "dem/simulation.hpp"
+#include "geometry/surface.hpp"
 #include "lbm/solver.hpp"
 #include "lbm/steady.hpp"
 
 namespace qs::coupling {
+
+// Where the sample ends (its length dL from the floor, the length of the hydraulic gradient
+// i = dp / (gamma_w dL) and of the porosity in Terzaghi's i_c = (rho_s - rho_w)(1 - n)/rho_w).
+// A deposited sample has a rough top: grains stand out of it by up to a diameter, and they take
+// much less of the seepage force than of the weight (the fluid passes around their upper halves).
+//   mean_surface: dL = the mean height of the free surface (geometry::surface_profile), as a lab
+//     measures a sample with a rough top; the porosity is that of [0, dL), grains sticking out
+//     above it are outside the sample (the paper's porosity, 0.349 for 200 grains of this size
+//     distribution, is a dense sample's: it cannot include the loose top, where ours is 0.39).
+//   highest_grain: dL = the top of the highest grain, every grain inside the sample; the whole
+//     assembly's weight then balances the seepage force exactly at the classical i_c, and the
+//     slice lines meet 1-5 % below it (five packings) (the bulk carries more than its share of the drop).
+enum class SampleTop { mean_surface, highest_grain };
 
 struct QuickSpec {
   // DEM
@@ -24,6 +38,7 @@ struct QuickSpec {
   dem::RelaxCriteria relax;           // per gradient
   double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = 9.81;
   int slices = 5;
+  SampleTop sample_top = SampleTop::mean_surface;
   // LBM
   double nodes_per_d_min = 8;
   int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
@@ -58,6 +73,7 @@ struct RampPoint {
   bool moving = false;       // the bulk moved: more than bulk_fraction of the grains beyond the threshold
   double lifted_fraction = 0;  // fraction of grains displaced beyond the threshold
   bool converged = false;    // the relaxation met its criteria
+  bool fitted = false;       // in the slice fits: static and converged (the linear part)
   double max_displacement = 0;  // m, since i = 0
   long long dem_steps = 0;
   std::vector<dem::SliceStress> stress;  // time-averaged when moving
@@ -108,8 +124,12 @@ struct QuickResult {
   // sample
   std::vector<Vec3> positions;  // at i = 0, wrapped
   std::vector<double> diameters, submerged_weight;
-  double sample_length = 0, area = 0;
-  double porosity_lattice = 0, porosity_geometric = 0;
+  double sample_length = 0, area = 0;  // dL (see SampleTop), m and m^2
+  double grain_top = 0;                // m, top of the highest grain (the lattice slab ends above it)
+  geometry::SurfaceProfile surface;    // the free surface of the packing at rest
+  double solid_above_sample = 0;       // fraction of the grains' volume above dL
+  double porosity_lattice = 0, porosity_geometric = 0;  // of the sample [0, dL)
+  double submerged_weight_sample = 0;  // N, (rho_s - rho_w) g x the grains' volume inside [0, dL)
   // flow
   Units units = Units::from_dx_tau(1, 1, 1, 1);
   FixedBedSolution reference;
@@ -124,7 +144,9 @@ struct QuickResult {
   double i_c_intersection = 0, i_c_intersection_spread = 0, i_c_zero_crossing = 0, i_c_zero_crossing_spread = 0;
   double i_c_motion = 0, i_c_motion_bracket_lo = 0, i_c_motion_bracket_hi = 0;
   double i_first_grain_motion = -1;  // first ramp gradient at which any grain moved (surface grains)
-  double i_c_analytic = 0, i_c_analytic_geometric = 0, i_c_force_balance = 0;
+  double i_c_analytic = 0, i_c_analytic_geometric = 0;
+  double i_c_force_balance = 0;     // seepage force total = the sample's submerged weight
+  double i_c_assembly_balance = 0;  // seepage force total = every grain's submerged weight (the whole assembly lifts)
   BulkBand bulk;
   std::vector<Stage> stages;
 };

@@ -1,2 +1,2 @@
-add_library(qs_geometry grid.cpp connectivity.cpp)
+add_library(qs_geometry grid.cpp connectivity.cpp surface.cpp)
 target_link_libraries(qs_geometry PUBLIC qs_core PRIVATE qs_warnings qs_opt)

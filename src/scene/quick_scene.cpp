@@ -23,6 +23,7 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   s.gravity = read_gravity(r);
   if (!(s.gravity.g > 0)) r.fail("gravity.g", "must be > 0: the quick condition is a balance against weight");
   s.slices = read_slices(r);
+  s.sample_top = r.choice("sample.top", {"mean_surface", "highest_grain"}, s.sample_top);
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
   if (s.lattice.accuracy.nodes_packing > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes_packing;

@@ -4,19 +4,21 @@
 Runs `quicksand run scenes/quick/small-30.toml` and checks the physics the pipeline must honour:
   1. at i = 0 each slice's sigma_zz equals the submerged weight of the grains above it per unit
      area (static equilibrium with periodic sides: no wall friction), within 2 %;
-  2. each used slice's stress falls linearly with i over the static points (R^2 > 0.999: the
-     forces are scaled linearly and the contacts stay elastic);
+  2. each used slice's stress falls linearly with i over the fitted points, those static and
+     converged (R^2 > 0.999: the forces are scaled linearly and the contacts stay elastic);
   3. the seepage force total equals i gamma_w dL A (LBM momentum balance) within 1 %, and equals
-     the submerged weight at the classical i_c (geometric porosity) within 1 %;
+     the sample's submerged weight (the grains' volume below dL, the mean free surface) at the
+     classical i_c (geometric porosity) within 1 %;
   4. each slice's zero crossing equals the gradient at which the seepage force on the grains
      above the slice balances their submerged weight (Terzaghi's effective stress with the
      actual force distribution from forces.csv), within 2 %;
   5. the detectors, reported against the classical i_c. In a 30-grain column two or three
      grains wide the seepage force per unit weight varies with depth by +-15 % (porosity
-     fluctuations), so the slices cross zero up to ~10 % apart and the issue's 3 % / 5 % bounds
-     are a property of larger samples (paper-200 in `make validate`); here the bottom slice
-     (which carries nearly the whole sample) and the intersection are held to 5 % of the
-     classical value and to each other, and the motion detector is reported.
+     fluctuations), so the slices cross zero up to ~7 % apart and the issue's 3 % / 5 % bounds
+     are a property of larger samples (paper-200 in `make validate`: intersection within 1 %);
+     here the bottom slice (which carries nearly the whole sample) and the intersection are held
+     to 5 % of the classical value and to each other (six 30-grain packings: intersection/classical
+     - 1 from -6.5 % to +1.5 %, this scene's seed +1.5 %), and the motion detector is reported.
 Exit status 0 when every check passes; prints one line per check.
 """
 import csv
@@ -73,14 +75,14 @@ i_ref = j["reference_gradient"]
 for k, f in fits.items():
     if not f["used"]:
         continue
-    pts = [(float(r["i"]), float(r["sigma_zz_normalized"])) for r in rows if int(r["slice"]) == k and r["moving"] == "0"]
+    pts = [(float(r["i"]), float(r["sigma_zz_normalized"])) for r in rows if int(r["slice"]) == k and r["fitted"] == "1"]
     xs, ys = zip(*pts)
     mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
     sxx = sum((x - mx) ** 2 for x in xs)
     sxy = sum((x - mx) * (y - my) for x, y in pts)
     syy = sum((y - my) ** 2 for y in ys)
     r2 = sxy * sxy / (sxx * syy)
-    check(f"linear slice {k}", r2 > LINEAR_R2, f"R^2 = {r2:.6f} over {len(pts)} static points")
+    check(f"linear slice {k}", r2 > LINEAR_R2, f"R^2 = {r2:.6f} over {len(pts)} fitted (static, converged) points")
     predicted = effective_stress_zero(f["z_min"], f["z_max"], forces, i_ref)
     check(f"zero crossing slice {k}", abs(f["zero_crossing"] / predicted - 1) < PREDICTED_ZERO,
           f"{f['zero_crossing']:.4f} vs {predicted:.4f} from the force distribution "

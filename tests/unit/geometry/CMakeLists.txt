@@ -1,0 +1,3 @@
+qs_add_test(test_geometry
+  SOURCES test_surface.cpp
+  LIBS qs_geometry)
