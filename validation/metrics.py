@@ -326,8 +326,8 @@ def quick_condition_checks(result, run_dir, args):
       each used slice's zero crossing vs i_ref W/F_up, the gradient at which the seepage force on
         the material above the slice (slice-averaged, from forces.csv) equals its submerged weight
         (tol_zero).
-    The intersection and the bottom slice against the classical i_c are gated only when
-    args.tol_classical is given (a sample-size argument), otherwise reported."""
+    The intersection against the classical i_c (lattice porosity, as the paper) is gated only
+    when args.tol_classical is given (a sample-size argument), otherwise reported."""
     rd = Path(run_dir)
     rows = _rows(rd / "stress.csv")
     forces = _rows(rd / "forces.csv")
@@ -357,7 +357,7 @@ def quick_condition_checks(result, run_dir, args):
     notes = [line]
     if result.get("bulk_band"):  # not gated: how much of the gap is the bulk's own gradient
         notes.append(bulk_band_line(result["bulk_band"]))
-    if "tol_classical" in args:
-        checks.append(_chk("intersection vs classical i_c (geometric n)", result["critical_gradient"], ic,
-                           float(args["tol_classical"]), args.get("classical_why", "")))
+    if "tol_classical" in args:  # the paper's comparison: the classical value with the lattice porosity
+        checks.append(_chk("intersection vs classical i_c (lattice n)", result["critical_gradient"],
+                           result["critical_gradient_analytic"], float(args["tol_classical"]), args.get("classical_why", "")))
     return _gate(run_dir, "quick_condition_checks", checks, notes)
