@@ -11,7 +11,7 @@ intersection's relative difference; then the mean, standard deviation and range 
 
   /usr/bin/python3 validation/quick_ensemble.py [--bin build/bin/quicksand]
       [--scene scenes/quick/paper-200.toml] [--seeds 1-5] [--nodes 6]
-      [--tops mean_surface,highest_grain] [--out validation/out]
+      [--tops mean_surface,highest_grain] [--out validation/out] [--plot-only]
 
 Long: a paper-200 run at 6 nodes per d_min takes about 2 min on 2 cores, so the default ensemble
 (5 seeds x 2 definitions) about 20 min. A progress line per run.
@@ -49,8 +49,18 @@ def main():
     ap.add_argument("--nodes", type=float, default=6.0, help="lattice.nodes_per_d_min")
     ap.add_argument("--tops", default="mean_surface,highest_grain", help="sample.top values, comma separated")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
+    ap.add_argument("--plot-only", action="store_true", help="redraw quick_ensemble.png from the CSV in --out")
     a = ap.parse_args()
     tops = [t for t in a.tops.split(",") if t]
+    if a.plot_only:
+        path = Path(a.out) / "quick_ensemble.csv"
+        if not path.is_file():
+            sys.exit(f"{path}: not found (run the ensemble first)")
+        rows = [dict(r, seed=int(r["seed"]), intersection_vs_classical=float(r["intersection_vs_classical"]))
+                for r in csv.DictReader(path.open())]
+        tops = [t for t in tops if any(r["sample_top"] == t for r in rows)]
+        print(f"wrote {plot(rows, tops, Path(a.out) / 'quick_ensemble.png', Path(a.scene).name, a.nodes)}")
+        return
     for t in tops:
         if t not in ("mean_surface", "highest_grain"):
             sys.exit(f"--tops: unknown sample.top '{t}' (mean_surface, highest_grain)")
@@ -96,6 +106,36 @@ def main():
         sd = statistics.stdev(e) if len(e) > 1 else 0.0
         print(f"  {top:13s}: mean {statistics.mean(e):+.2f} %, sd {sd:.2f} %, range {min(e):+.2f} to {max(e):+.2f} %")
     print(f"wrote {path}")
+    png = plot(rows, tops, out / "quick_ensemble.png", Path(a.scene).name, a.nodes)
+    if png:
+        print(f"wrote {png}")
+
+
+def plot(rows, tops, path, scene, nodes):
+    """intersection / classical - 1 per packing, one marker per sample.top, the +-1 % band shaded."""
+    try:
+        sys.path.insert(0, str(ROOT / "reports"))
+        from qsreport import style
+    except ImportError as e:  # matplotlib missing: the table and the CSV are the result
+        print(f"no plot ({e})")
+        return None
+    fig, ax = style.figure(size=(6.4, 4.0))
+    seeds = sorted({r["seed"] for r in rows})
+    ax.axhspan(-1, 1, color="0.9", label="within 1 % of the classical value")
+    ax.axhline(0, color="0.4", lw=0.7)
+    for k, top in enumerate(tops):
+        xs = [r["seed"] for r in rows if r["sample_top"] == top]
+        ys = [100 * r["intersection_vs_classical"] for r in rows if r["sample_top"] == top]
+        mean = statistics.mean(ys)
+        label = {"mean_surface": "dL = mean free surface", "highest_grain": "dL = top of the highest grain"}[top]
+        ax.plot(xs, ys, "o", color=style.color(k), label=f"{label} (mean {mean:+.2f} %)")
+        ax.axhline(mean, color=style.color(k), ls="--", lw=0.9)
+    ax.set_xticks(seeds)
+    ax.set_xlabel("packing (grains.seed)")
+    ax.set_ylabel("intersection / classical $i_c$ - 1 (%)")
+    ax.set_title(f"Critical gradient over packings ({scene}, {nodes:g} nodes per $d_{{min}}$)")
+    ax.legend(loc="best", fontsize=8)
+    return style.save(fig, path)
 
 
 if __name__ == "__main__":
