@@ -137,7 +137,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
           R.sample_length * 1e3, sp.sample_top == SampleTop::mean_surface ? "mean free surface" : "top of the highest grain",
           100 * R.solid_above_sample);
 
-  // ---- 2. the lattice: the sample slab [0, dL) between fluid layers, Zou-He faces
+  // ---- 2. the lattice: a slab holding every grain, [0, n_slab dx) (dL <= n_slab dx), between fluid layers and Zou-He faces
   sw = Stopwatch();
   geometry::Grid grid;
   grid.nx = std::max(4, int(std::lround(sp.box.lx * sp.nodes_per_d_min / d_min)));
