@@ -6,7 +6,7 @@ HISTORY ?= reports/history.sqlite
 BIN     := $(BUILD)/bin/quicksand
 SCHEMES ?= default
 
-.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff clean
+.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff ensemble clean
 
 all: build
 
@@ -58,6 +58,10 @@ bench: build
 
 tradeoff: build
 	$(PY) validation/tradeoff.py --bin $(BIN)
+
+# The critical gradient over an ensemble of packings (seeds 1-5, 6 nodes per d_min, both sample tops).
+ensemble: build
+	$(PY) validation/quick_ensemble.py --bin $(BIN)
 
 report:
 	$(PY) reports/make_report.py --runs out --validation validation/out --out reports/out --history $(HISTORY)
