@@ -56,10 +56,7 @@ def main():
         path = Path(a.out) / "quick_ensemble.csv"
         if not path.is_file():
             sys.exit(f"{path}: not found (run the ensemble first)")
-        rows = [dict(r, seed=int(r["seed"]), intersection_vs_classical=float(r["intersection_vs_classical"]))
-                for r in csv.DictReader(path.open())]
-        tops = [t for t in tops if any(r["sample_top"] == t for r in rows)]
-        print(f"wrote {plot(rows, tops, Path(a.out) / 'quick_ensemble.png', Path(a.scene).name, a.nodes)}")
+        print(f"wrote {plot(Path(a.out), Path(a.scene).name, a.nodes)}")
         return
     for t in tops:
         if t not in ("mean_surface", "highest_grain"):
@@ -106,36 +103,21 @@ def main():
         sd = statistics.stdev(e) if len(e) > 1 else 0.0
         print(f"  {top:13s}: mean {statistics.mean(e):+.2f} %, sd {sd:.2f} %, range {min(e):+.2f} to {max(e):+.2f} %")
     print(f"wrote {path}")
-    png = plot(rows, tops, out / "quick_ensemble.png", Path(a.scene).name, a.nodes)
+    png = plot(out, Path(a.scene).name, a.nodes)
     if png:
         print(f"wrote {png}")
 
 
-def plot(rows, tops, path, scene, nodes):
-    """intersection / classical - 1 per packing, one marker per sample.top, the +-1 % band shaded."""
+def plot(out_dir, scene, nodes):
+    """reports/fig_ensemble.py draws the CSV (the reports own the figures)."""
     try:
         sys.path.insert(0, str(ROOT / "reports"))
-        from qsreport import style
+        import fig_ensemble
     except ImportError as e:  # matplotlib missing: the table and the CSV are the result
         print(f"no plot ({e})")
         return None
-    fig, ax = style.figure(size=(6.4, 4.0))
-    seeds = sorted({r["seed"] for r in rows})
-    ax.axhspan(-1, 1, color="0.9", label="within 1 % of the classical value")
-    ax.axhline(0, color="0.4", lw=0.7)
-    for k, top in enumerate(tops):
-        xs = [r["seed"] for r in rows if r["sample_top"] == top]
-        ys = [100 * r["intersection_vs_classical"] for r in rows if r["sample_top"] == top]
-        mean = statistics.mean(ys)
-        label = {"mean_surface": "dL = mean free surface", "highest_grain": "dL = top of the highest grain"}[top]
-        ax.plot(xs, ys, "o", color=style.color(k), label=f"{label} (mean {mean:+.2f} %)")
-        ax.axhline(mean, color=style.color(k), ls="--", lw=0.9)
-    ax.set_xticks(seeds)
-    ax.set_xlabel("packing (grains.seed)")
-    ax.set_ylabel("intersection / classical $i_c$ - 1 (%)")
-    ax.set_title(f"Critical gradient over packings ({scene}, {nodes:g} nodes per $d_{{min}}$)")
-    ax.legend(loc="best", fontsize=8)
-    return style.save(fig, path)
+    sec = fig_ensemble.draw(out_dir, out_dir, f" ({scene}, {nodes:g} nodes per $d_{{min}}$)")
+    return sec.figures[0][0] if sec.figures else None
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ import struct
 import numpy as np
 import pytest
 
+import fig_ensemble
 import fig_forces
 import fig_grading
 import fig_stress
@@ -118,3 +119,25 @@ def test_tradeoff(tmp_path):
         for k in front:
             assert not (t["wall_time_s"][j] < t["wall_time_s"][k] and t["error"][j] < t["error"][k])
     assert analysis.pareto_front([1, 2, 3], [3, 1, 2]) == [0, 1]
+
+
+def test_ensemble(tmp_path):
+    """The ensemble figure and its table: mean, sd and range per sample.top from the CSV."""
+    rows = ["seed,sample_top,intersection_vs_classical"]
+    for seed, (ms, hg) in enumerate([(-0.004, -0.030), (0.002, -0.050), (0.013, -0.016)], start=1):
+        rows += [f"{seed},mean_surface,{ms}", f"{seed},highest_grain,{hg}"]
+    (tmp_path / "quick_ensemble.csv").write_text("\n".join(rows) + "\n")
+    sec = fig_ensemble.draw(tmp_path, tmp_path)
+    figures(sec, 1)
+    assert_png(sec.figures[0][0])
+    (_, header, table), = sec.tables
+    got = {r[0]: r[1:] for r in table}
+    assert got["mean_surface"][0] == 3
+    assert got["mean_surface"][1] == pytest.approx(100 * (-0.004 + 0.002 + 0.013) / 3)
+    assert got["highest_grain"][2] == pytest.approx(np.std([-3.0, -5.0, -1.6], ddof=1), rel=1e-9)  # sample sd (%)
+    assert (got["highest_grain"][3], got["highest_grain"][4]) == pytest.approx((-5.0, -1.6))
+
+
+def test_ensemble_without_table(tmp_path):
+    sec = fig_ensemble.draw(tmp_path, tmp_path)
+    assert not sec.figures and sec.notes

@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""The critical gradient over an ensemble of packings (validation/quick_ensemble.py's CSV): the
+slice-line intersection against the classical value per packing, one marker per sample.top (where
+the sample is taken to end), the +-1 % band shaded and each definition's mean dashed.
+
+    fig_ensemble.py --validation validation/out --out reports/out
+"""
+import argparse
+import statistics
+from pathlib import Path
+
+from qsreport import load, style
+from qsreport.html import Section
+
+REQUIRED = ("seed", "sample_top", "intersection_vs_classical")
+LABEL = {"mean_surface": "dL = mean free surface", "highest_grain": "dL = top of the highest grain"}
+
+
+def draw(validation_dir, out_dir, title_suffix=""):
+    sec = Section("Critical gradient over packings (quick_ensemble)")
+    try:
+        t = load.read_csv(Path(validation_dir) / "quick_ensemble.csv", required=REQUIRED)
+    except load.MissingInput as e:
+        sec.notes.append(f"ensemble plot skipped (`make ensemble` has not written its table): {e}")
+        return sec
+    seeds = sorted({int(s) for s in t["seed"]})
+    tops = [x for x in ("mean_surface", "highest_grain") if x in set(t["sample_top"])]
+    tops += sorted(set(t["sample_top"]) - set(tops))
+    fig, ax = style.figure(size=(6.4, 4.0))
+    ax.axhspan(-1, 1, color="0.9", label="within 1 % of the classical value")
+    ax.axhline(0, color="0.4", lw=0.7)
+    rows = []
+    for k, top in enumerate(tops):
+        m = t["sample_top"] == top
+        xs = [int(s) for s in t["seed"][m]]
+        ys = [100 * float(e) for e in t["intersection_vs_classical"][m]]
+        mean = statistics.mean(ys)
+        sd = statistics.stdev(ys) if len(ys) > 1 else 0.0
+        ax.plot(xs, ys, "o", color=style.color(k), label=f"{LABEL.get(top, top)} (mean {mean:+.2f} %)")
+        ax.axhline(mean, color=style.color(k), ls="--", lw=0.9)
+        rows.append([top, len(ys), mean, sd, min(ys), max(ys)])
+    ax.set_xticks(seeds)
+    ax.set_xlabel("packing (grains.seed)")
+    ax.set_ylabel("intersection / classical $i_c$ - 1 (%)")
+    ax.set_title("Critical gradient over packings" + title_suffix)
+    ax.legend(loc="best", fontsize=8)
+    png = style.save(fig, Path(out_dir) / "quick_ensemble.png")
+    sec.figures.append((png, "The slice-line intersection against Terzaghi's classical i_c, one deposited "
+                             "packing per seed: the systematic offset depends on where dL ends, the spread "
+                             "is the sample-to-sample scatter."))
+    sec.tables.append(("intersection / classical - 1 (%)", ["sample.top", "packings", "mean", "sd", "min", "max"], rows))
+    return sec
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--validation", default="validation/out")
+    ap.add_argument("--out", default="reports/out")
+    a = ap.parse_args()
+    sec = draw(a.validation, a.out)
+    for note in sec.notes:
+        print(note)
+    for png, _ in sec.figures:
+        print(png)
+
+
+if __name__ == "__main__":
+    main()
