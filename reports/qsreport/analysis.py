@@ -8,13 +8,15 @@ from scipy.special import betainc
 
 def slice_series(stress):
     """stress.csv columns -> list of (slice id, i sorted ascending, normalized sigma_zz, z_min,
-    z_max), slices ordered bottom (lowest z) first."""
+    z_max, fitted mask in the same order or None where stress.csv has no `fitted` column),
+    slices ordered bottom (lowest z) first."""
     out = []
     for k in np.unique(stress["slice"]):
         m = stress["slice"] == k
         order = np.argsort(stress["i"][m], kind="stable")
+        fitted = stress["fitted"][m][order] == 1 if "fitted" in stress else None
         out.append((int(k), stress["i"][m][order], stress["sigma_zz_normalized"][m][order],
-                    float(stress["z_min"][m][0]), float(stress["z_max"][m][0])))
+                    float(stress["z_min"][m][0]), float(stress["z_max"][m][0]), fitted))
     out.sort(key=lambda s: s[3])
     return out
 
@@ -60,12 +62,11 @@ def fit_slices(stress, slice_fits=None):
     the intersection."""
     given = {int(f["slice"]): f for f in (slice_fits or []) if "slice" in f}
     fits = []
-    for k, i, y, z0, z1 in slice_series(stress):
+    for k, i, y, z0, z1, fitted in slice_series(stress):
         n = int(given[k]["points_used"]) if k in given and "points_used" in given[k] else None
-        fallback = n is None and "fitted" not in stress
-        if "fitted" in stress:
-            m = stress["slice"] == k
-            mask = stress["fitted"][m][np.argsort(stress["i"][m], kind="stable")] == 1
+        fallback = n is None and fitted is None
+        if fitted is not None:
+            mask = fitted
             n = int(mask.sum())
         else:
             if fallback:

@@ -377,15 +377,11 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   R.i_c_force_balance = R.i_ref * R.submerged_weight_sample / R.reference.total[2];
   R.i_c_assembly_balance = R.i_ref * W_total / R.reference.total[2];
   {
-    double d_max = 0, top = 0;
-    for (std::size_t k = 0; k < N; ++k) {
-      d_max = std::max(d_max, R.diameters[k]);
-      top = std::max(top, R.positions[k][2] + 0.5 * R.diameters[k]);
-    }
+    const double d_max = *std::max_element(R.diameters.begin(), R.diameters.end());
     std::vector<double> fz(N);
     for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
-    R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, d_max, top - d_max, sp.rho_s, sp.rho_w, sp.g, R.i_ref,
-                       R.i_c_intersection);
+    R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, d_max, R.grain_top - d_max, sp.rho_s, sp.rho_w, sp.g,
+                       R.i_ref, R.i_c_intersection);
   }
   R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * d_sum / double(N) / sp.nu;
   add_stage(R, "detectors", sw);
