@@ -360,4 +360,43 @@ def quick_condition_checks(result, run_dir, args):
     if "tol_classical" in args:  # the paper's comparison: the classical value with the lattice porosity
         checks.append(_chk("intersection vs classical i_c (lattice n)", result["critical_gradient"],
                            result["critical_gradient_analytic"], float(args["tol_classical"]), args.get("classical_why", "")))
+    checks += homogeneous_sample_checks(result, forces, args)
     return _gate(run_dir, "quick_condition_checks", checks, notes)
+
+
+def homogeneous_sample_checks(result, forces, args):
+    """Checks that hold only for a statistically homogeneous sample (a crystal; issue 4's small
+    sample), each on when its argument is given:
+      tol_profile: each used slice's normalized stress at i = 0 (the fit's intercept) against the
+        hydrostatic profile (dL - z_mid)/(dL - z_mid of the bottom slice), absolute;
+      tol_slice_classical: each used slice's zero crossing against the classical i_c (lattice n);
+      tol_detectors: the three detectors (intersection, zero-crossing mean, motion) against each
+        other, max/min - 1;
+      bulk_layers (tol_bulk_uniform): the grains whose centres lie more than one diameter from the
+        floor and the top carry the same seepage force per unit weight, max/min - 1."""
+    checks = []
+    fits = [f for f in result["slice_fits"] if f["used"]]
+    ic = result["critical_gradient_analytic"]
+    if "tol_profile" in args:
+        dl = result["sample_length"]
+        z0 = 0.5 * (fits[0]["z_min"] + fits[0]["z_max"])
+        for f in fits:
+            zm = 0.5 * (f["z_min"] + f["z_max"])
+            checks.append(_chk(f"slice {f['slice']} sigma_zz/sigma_bottom at i = 0 vs hydrostatic profile",
+                               f["intercept"], (dl - zm) / (dl - z0), float(args["tol_profile"]),
+                               args.get("profile_why", "uniform sample: stress linear in depth"), relative=False))
+    if "tol_slice_classical" in args:
+        for f in fits:
+            checks.append(_chk(f"slice {f['slice']} zero crossing vs classical i_c (lattice n)", f["zero_crossing"], ic,
+                               float(args["tol_slice_classical"]), args.get("slice_classical_why", "")))
+    if "tol_detectors" in args:
+        det = [result["critical_gradient"], result["critical_gradient_zero_crossing"], result["critical_gradient_motion"]]
+        checks.append(_chk("detectors (intersection, zero crossing, motion): max/min", max(det), min(det),
+                           float(args["tol_detectors"]), args.get("detectors_why", "")))
+    if "tol_bulk_uniform" in args:
+        top = max(float(g["z"]) + float(g["d"]) / 2 for g in forces)
+        ratio = [float(g["fz_over_weight"]) for g in forces
+                 if float(g["d"]) < float(g["z"]) < top - float(g["d"])]
+        checks.append(_chk(f"bulk grains' seepage force per weight, max/min over {len(ratio)}", max(ratio), min(ratio),
+                           float(args["tol_bulk_uniform"]), args.get("bulk_uniform_why", "")))
+    return checks

@@ -1,4 +1,10 @@
 # Whole scenes through the command line.
 add_test(NAME quick_condition_small COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.py $<TARGET_FILE:quicksand>)
 set_tests_properties(quick_condition_small PROPERTIES TIMEOUT 900)
+# Issue 4's small-sample bounds (each slice within 3 % of the classical i_c, the detectors within
+# 5 %) on a homogeneous 30-grain column: the validation case, its checks and tolerances.
+add_test(NAME quick_condition_homogeneous
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/run.py --mode quick --bin $<TARGET_FILE:quicksand>
+                 --case "^quick_condition_fcc30$" --out ${CMAKE_CURRENT_BINARY_DIR}/quick_condition_fcc30)
+set_tests_properties(quick_condition_homogeneous PROPERTIES TIMEOUT 600)
 add_subdirectory(stability)

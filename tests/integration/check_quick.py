@@ -15,7 +15,8 @@ Runs `quicksand run scenes/quick/small-30.toml` and checks the physics the pipel
   5. the detectors, reported against the classical i_c. In a 30-grain column two or three
      grains wide the seepage force per unit weight varies with depth by +-15 % (porosity
      fluctuations), so the slices cross zero up to ~7 % apart and the issue's 3 % / 5 % bounds
-     are a property of larger samples (paper-200 in `make validate`: intersection within 1 %);
+     need a homogeneous sample (the FCC column scenes/quick/fcc-30.toml, ctest
+     quick_condition_homogeneous and validation/quick_condition_fcc30, holds them);
      here the bottom slice (which carries nearly the whole sample) and the intersection are held
      to 5 % of the classical value and to each other (six 30-grain packings: intersection/classical
      - 1 from -6.5 % to +1.5 %, this scene's seed +1.5 %), and the motion detector is reported.
