@@ -6,7 +6,7 @@ HISTORY ?= reports/history.sqlite
 BIN     := $(BUILD)/bin/quicksand
 SCHEMES ?= default
 
-.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff ensemble clean
+.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff ensemble column-height clean
 
 all: build
 
@@ -62,6 +62,10 @@ tradeoff: build
 # The critical gradient over an ensemble of packings (seeds 1-5, 6 nodes per d_min, both sample tops).
 ensemble: build
 	$(PY) validation/quick_ensemble.py --bin $(BIN)
+
+# The critical gradient against the height of a homogeneous (FCC) column, 8 to 60 layers (~9 min).
+column-height: build
+	$(PY) validation/quick_column_height.py --bin $(BIN)
 
 report:
 	$(PY) reports/make_report.py --runs out --validation validation/out --out reports/out --history $(HISTORY)

@@ -12,6 +12,7 @@ import sys
 import traceback
 from pathlib import Path
 
+import fig_column_height
 import fig_ensemble
 import fig_forces
 import fig_grading
@@ -94,7 +95,8 @@ def build(runs, validation, out, history=None, zick_homsy=None, openfoam=None, y
     if isinstance(val_sec.children, html.Section):
         val_sec.children = [val_sec.children]
     sections = [runs_sec, val_sec, guarded("trade-off", fig_tradeoff.draw, validation, out),
-                guarded("ensemble", fig_ensemble.draw, validation, out)]
+                guarded("ensemble", fig_ensemble.draw, validation, out),
+                guarded("column height", fig_column_height.draw, validation, out)]
     if history:
         sections.append(guarded("history", fig_history.draw, history, out))
     else:

@@ -13,7 +13,11 @@ Cases:
                         (Bouzidi/TRT/double at 24 nodes per d_min); wall time = the LBM stages
   critical_gradient     the same runs: the intersection i_c against the classical value
                         (rho_s - rho_w)(1 - n)/rho_w with that run's lattice porosity;
-                        wall time = the whole run (its DEM part, ~8 s, is the same in all)
+                        wall time = the whole run (its DEM part, ~8 s, is the same in all).
+                        What a user gets, lattice error and the 30-grain sample's physics together
+                        (its slices cross zero up to 7 % apart)
+  critical_gradient_lattice  the same intersections against the finest setting's: the lattice's
+                        own error on i_c, free of the sample's physics
 
   /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30]
 
@@ -156,6 +160,7 @@ def sweep_small30(a, out):
               f"i_c {j['critical_gradient']:.4f} (classical {j['critical_gradient_analytic']:.4f}), "
               f"{j['wall_time_s']:.1f} s", file=sys.stderr)
     k_ref = runs[0][2]["reference_flow"]["permeability"]
+    ic_ref = runs[0][2]["critical_gradient"]
     rows = []
     for key, setting, j in runs:
         sb, c, tau, p, n = key
@@ -172,6 +177,9 @@ def sweep_small30(a, out):
         rows.append(dict(base, case="critical_gradient", reference=False,
                          error=j["critical_gradient"] / j["critical_gradient_analytic"] - 1,
                          wall_time_s=j["wall_time_s"], value=j["critical_gradient"]))
+        rows.append(dict(base, case="critical_gradient_lattice", reference=key == SMALL30_REF,
+                         error=j["critical_gradient"] / ic_ref - 1, wall_time_s=j["wall_time_s"],
+                         value=j["critical_gradient"]))
     return rows
 
 

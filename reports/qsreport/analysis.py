@@ -84,6 +84,15 @@ def fit_slices(stress, slice_fits=None):
 
 # ---- Fig. 4b: grading curve ---------------------------------------------------------------
 
+def height_fit(layers, gaps):
+    """Least squares gap = a + c / layers over columns of `layers` layers: (a, c), a being the gap of
+    an infinitely tall column; (None, None) with fewer than two distinct heights."""
+    x = 1.0 / np.asarray(layers, dtype=float)
+    if len(np.unique(x)) < 2:
+        return None, None
+    return fit_line(x, gaps)
+
+
 def beta_cdf(d, d_min, d_max, a, b):
     """Target cumulative fraction passing: regularized incomplete beta of the reduced diameter."""
     dr = np.clip((np.asarray(d, float) - d_min) / (d_max - d_min), 0.0, 1.0)

@@ -5,6 +5,7 @@ import struct
 import numpy as np
 import pytest
 
+import fig_column_height
 import fig_ensemble
 import fig_forces
 import fig_grading
@@ -140,4 +141,24 @@ def test_ensemble(tmp_path):
 
 def test_ensemble_without_table(tmp_path):
     sec = fig_ensemble.draw(tmp_path, tmp_path)
+    assert not sec.figures and sec.notes
+
+
+def test_column_height(tmp_path):
+    """The column-height figure: the fit a + c/layers over the columns of >= fit_from layers."""
+    rows = ["layers,intersection_vs_classical,bulk_band_vs_classical"]
+    for n in (8, 15, 30, 60):  # gap = -0.1 % - 54 %/layers, except the shortest column
+        rows.append(f"{n},{(-0.001 - 0.54 / n) if n >= 15 else -0.0567},0.002")
+    (tmp_path / "quick_column_height.csv").write_text("\n".join(rows) + "\n")
+    sec = fig_column_height.draw(tmp_path, tmp_path, fit_from=15)
+    figures(sec, 1)
+    assert_png(sec.figures[0][0])
+    fit = next(t for t in sec.tables if t[0].startswith("fit"))
+    a, c, used = fit[2][0]
+    assert used == 3
+    assert (a, c) == pytest.approx((-0.1, -54.0), rel=1e-9)
+
+
+def test_column_height_without_table(tmp_path):
+    sec = fig_column_height.draw(tmp_path, tmp_path)
     assert not sec.figures and sec.notes
