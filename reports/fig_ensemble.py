@@ -16,10 +16,11 @@ REQUIRED = ("seed", "sample_top", "intersection_vs_classical")
 LABEL = {"mean_surface": "dL = mean free surface", "highest_grain": "dL = top of the highest grain"}
 
 
-def draw(validation_dir, out_dir, title_suffix=""):
-    sec = Section("Critical gradient over packings (quick_ensemble)")
+def draw(validation_dir, out_dir, title_suffix="", stem="quick_ensemble"):
+    """stem: the CSV's and the figure's name (quick_ensemble.py --tag T writes quick_ensemble_T)."""
+    sec = Section(f"Critical gradient over packings ({stem})")
     try:
-        t = load.read_csv(Path(validation_dir) / "quick_ensemble.csv", required=REQUIRED)
+        t = load.read_csv(Path(validation_dir) / f"{stem}.csv", required=REQUIRED)
     except load.MissingInput as e:
         sec.notes.append(f"ensemble plot skipped (`make ensemble` has not written its table): {e}")
         return sec
@@ -44,7 +45,7 @@ def draw(validation_dir, out_dir, title_suffix=""):
     ax.set_ylabel("intersection / classical $i_c$ - 1 (%)")
     ax.set_title("Critical gradient over packings" + title_suffix)
     ax.legend(loc="best", fontsize=8)
-    png = style.save(fig, Path(out_dir) / "quick_ensemble.png")
+    png = style.save(fig, Path(out_dir) / f"{stem}.png")
     sec.figures.append((png, "The slice-line intersection against Terzaghi's classical i_c, one deposited "
                              "packing per seed: the systematic offset depends on where dL ends, the spread "
                              "is the sample-to-sample scatter."))

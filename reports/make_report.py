@@ -95,8 +95,11 @@ def build(runs, validation, out, history=None, zick_homsy=None, openfoam=None, y
     if isinstance(val_sec.children, html.Section):
         val_sec.children = [val_sec.children]
     sections = [runs_sec, val_sec, guarded("trade-off", fig_tradeoff.draw, validation, out),
-                guarded("ensemble", fig_ensemble.draw, validation, out),
-                guarded("column height", fig_column_height.draw, validation, out)]
+                guarded("ensemble", fig_ensemble.draw, validation, out)]
+    # variant ensembles (quick_ensemble.py --tag T: another box, count or resolution)
+    for csv_path in sorted(Path(validation).glob("quick_ensemble_*.csv")):
+        sections.append(guarded(f"ensemble {csv_path.stem}", fig_ensemble.draw, validation, out, "", csv_path.stem))
+    sections.append(guarded("column height", fig_column_height.draw, validation, out))
     if history:
         sections.append(guarded("history", fig_history.draw, history, out))
     else:

@@ -11,7 +11,12 @@ intersection's relative difference; then the mean, standard deviation and range 
 
   /usr/bin/python3 validation/quick_ensemble.py [--bin build/bin/quicksand]
       [--scene scenes/quick/paper-200.toml] [--seeds 1-5] [--nodes 6]
-      [--tops mean_surface,highest_grain] [--out validation/out] [--plot-only]
+      [--tops mean_surface,highest_grain] [--set KEY=VALUE ...] [--tag NAME] [--out validation/out]
+      [--plot-only]
+
+--set passes scene overrides to every run (a wider box: --set box.lx=4.8e-3 --set box.ly=4.8e-3
+--set grains.count=800); --tag NAME writes quick_ensemble_NAME.csv and its runs apart from the
+default ensemble's.
 
 Long: a paper-200 run at 6 nodes per d_min takes about 2 min on 2 cores, so the default ensemble
 (5 seeds x 2 definitions) about 20 min. A progress line per run.
@@ -50,13 +55,21 @@ def main():
     ap.add_argument("--tops", default="mean_surface,highest_grain", help="sample.top values, comma separated")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
     ap.add_argument("--plot-only", action="store_true", help="redraw quick_ensemble.png from the CSV in --out")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="scene override for every run")
+    ap.add_argument("--tag", default="", help="name of a variant ensemble: quick_ensemble_TAG.csv, runs apart")
     a = ap.parse_args()
+    for kv in a.set:
+        if "=" not in kv or kv.startswith("="):
+            sys.exit(f"--set {kv}: expected KEY=VALUE")
+    if a.tag and not a.tag.replace("-", "").replace("_", "").isalnum():
+        sys.exit(f"--tag {a.tag}: letters, digits, - and _ only")
+    stem = "quick_ensemble" + (f"_{a.tag}" if a.tag else "")
     tops = [t for t in a.tops.split(",") if t]
     if a.plot_only:
-        path = Path(a.out) / "quick_ensemble.csv"
+        path = Path(a.out) / f"{stem}.csv"
         if not path.is_file():
             sys.exit(f"{path}: not found (run the ensemble first)")
-        print(f"wrote {plot(Path(a.out), Path(a.scene).name, a.nodes)}")
+        print(f"wrote {plot(Path(a.out), Path(a.scene).name, a.nodes, stem)}")
         return
     for t in tops:
         if t not in ("mean_surface", "highest_grain"):
@@ -69,10 +82,12 @@ def main():
     n_runs = len(a.seeds) * len(tops)
     for seed in a.seeds:
         for top in tops:
-            run_dir = out / "quick_ensemble_runs" / f"seed{seed}_{top}"
+            run_dir = out / f"{stem}_runs" / f"seed{seed}_{top}"
             t0 = time.time()
             cmd = [a.bin, "run", a.scene, "--out", str(run_dir), "--quiet", "--set", f"grains.seed={seed}",
                    "--set", f"sample.top={top}", "--set", f"lattice.nodes_per_d_min={a.nodes:g}"]
+            for kv in a.set:
+                cmd += ["--set", kv]
             r = subprocess.run(cmd, capture_output=True, text=True)
             if r.returncode != 0:
                 sys.exit(f"seed {seed}, {top}: exit {r.returncode}\n{r.stderr}")
@@ -91,24 +106,24 @@ def main():
                   f"n {row['porosity_lattice']:.4f}, classical {ic:.4f}, intersection {row['intersection']:.4f} "
                   f"({100 * row['intersection_vs_classical']:+.2f} %), motion {row['motion']:.4f}, "
                   f"{row['wall_time_s']:.0f} s", flush=True)
-    path = out / "quick_ensemble.csv"
+    path = out / f"{stem}.csv"
     with path.open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     print(f"\nintersection / classical - 1 over {len(a.seeds)} packings ({Path(a.scene).name}, "
-          f"{a.nodes:g} nodes per d_min):")
+          f"{a.nodes:g} nodes per d_min{''.join(', ' + kv for kv in a.set)}):")
     for top in tops:
         e = [100 * r["intersection_vs_classical"] for r in rows if r["sample_top"] == top]
         sd = statistics.stdev(e) if len(e) > 1 else 0.0
         print(f"  {top:13s}: mean {statistics.mean(e):+.2f} %, sd {sd:.2f} %, range {min(e):+.2f} to {max(e):+.2f} %")
     print(f"wrote {path}")
-    png = plot(out, Path(a.scene).name, a.nodes)
+    png = plot(out, Path(a.scene).name + "".join(", " + kv for kv in a.set), a.nodes, stem)
     if png:
         print(f"wrote {png}")
 
 
-def plot(out_dir, scene, nodes):
+def plot(out_dir, scene, nodes, stem="quick_ensemble"):
     """reports/fig_ensemble.py draws the CSV (the reports own the figures)."""
     try:
         sys.path.insert(0, str(ROOT / "reports"))
@@ -116,7 +131,7 @@ def plot(out_dir, scene, nodes):
     except ImportError as e:  # matplotlib missing: the table and the CSV are the result
         print(f"no plot ({e})")
         return None
-    sec = fig_ensemble.draw(out_dir, out_dir, f" ({scene}, {nodes:g} nodes per $d_{{min}}$)")
+    sec = fig_ensemble.draw(out_dir, out_dir, f" ({scene}, {nodes:g} nodes per $d_{{min}}$)", stem=stem)
     return sec.figures[0][0] if sec.figures else None
 
 

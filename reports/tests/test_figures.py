@@ -162,3 +162,13 @@ def test_column_height(tmp_path):
 def test_column_height_without_table(tmp_path):
     sec = fig_column_height.draw(tmp_path, tmp_path)
     assert not sec.figures and sec.notes
+
+
+def test_ensemble_tagged(tmp_path):
+    """A variant ensemble (quick_ensemble.py --tag wide): its own CSV and figure names."""
+    rows = ["seed,sample_top,intersection_vs_classical", "1,mean_surface,-0.002", "2,mean_surface,0.004"]
+    (tmp_path / "quick_ensemble_wide.csv").write_text("\n".join(rows) + "\n")
+    sec = fig_ensemble.draw(tmp_path, tmp_path, "", stem="quick_ensemble_wide")
+    figures(sec, 1)
+    assert sec.figures[0][0].name == "quick_ensemble_wide.png"
+    assert not fig_ensemble.draw(tmp_path, tmp_path).figures  # the default ensemble's CSV is not there
