@@ -61,11 +61,7 @@ def main():
     ap.add_argument("--out", default="reports/out")
     ap.add_argument("--fit-from", type=int, default=15)
     a = ap.parse_args()
-    sec = draw(a.validation, a.out, a.fit_from)
-    for note in sec.notes:
-        print(note)
-    for png, _ in sec.figures:
-        print(png)
+    draw(a.validation, a.out, a.fit_from).print_outputs()
 
 
 if __name__ == "__main__":

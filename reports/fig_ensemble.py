@@ -58,11 +58,7 @@ def main():
     ap.add_argument("--validation", default="validation/out")
     ap.add_argument("--out", default="reports/out")
     a = ap.parse_args()
-    sec = draw(a.validation, a.out)
-    for note in sec.notes:
-        print(note)
-    for png, _ in sec.figures:
-        print(png)
+    draw(a.validation, a.out).print_outputs()
 
 
 if __name__ == "__main__":

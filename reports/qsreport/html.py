@@ -18,6 +18,13 @@ class Section:
     flags: list = field(default_factory=list)     # str: regressions / failures, shown in red
     children: list = field(default_factory=list)  # nested Sections
 
+    def print_outputs(self):
+        """A figure script's command-line output: its notes and flags, then the PNGs it wrote."""
+        for n in self.notes + self.flags:
+            print("note:", n)
+        for png, _ in self.figures:
+            print(png)
+
 
 def fmt(v, digits=4):
     if isinstance(v, bool):
