@@ -16,7 +16,7 @@ own comparison, the end layers' seepage force over a bulk grain's, wall time) an
 reports/fig_column_height.py's figure.
 
   /usr/bin/python3 validation/quick_column_height.py [--bin build/bin/quicksand]
-      [--layers 8,15,30,60] [--fit-from 15] [--out validation/out] [--plot-only]
+      [--layers 8,15,30,60] [--fit-from 15] [--out validation/out] [--reuse] [--plot-only]
 
 Long: about 9 min on one core for the default columns (the 60-layer one 5 min). A line per column.
 """
@@ -25,7 +25,6 @@ import csv
 import json
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,6 +60,8 @@ def main():
     ap.add_argument("--fit-from", type=int, default=15, help="fit the columns with at least this many layers")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
     ap.add_argument("--plot-only", action="store_true", help="redraw the figure from the CSV in --out")
+    ap.add_argument("--reuse", action="store_true",
+                    help="take a column's result.json from an earlier run in --out where there is one")
     a = ap.parse_args()
     out = Path(a.out)
     if a.plot_only:
@@ -78,14 +79,17 @@ def main():
         subprocess.run([sys.executable, str(GENERATOR), "--layers", str(n), "--out", str(grains)], check=True,
                        capture_output=True)
         run_dir = runs / f"L{n}"
-        t0 = time.time()
         # LBM steps grow with the column (the pressure diffuses over its height): 60 layers need ~6e4.
         cmd = [a.bin, "run", str(SCENE), "--out", str(run_dir), "--quiet", "--set", f"grains.file={grains}",
                "--set", f"flow.max_steps={max(100000, 2000 * n)}"]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"{n} layers: exit {r.returncode}\n{r.stderr}")
-        j = json.loads((run_dir / "result.json").read_text())
+        done = run_dir / "result.json"
+        if a.reuse and done.is_file() and json.loads(done.read_text()).get("grains") == 2 * n:
+            print(f"  {n} layers: reusing {done}", file=sys.stderr)
+        else:
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            if r.returncode != 0:
+                sys.exit(f"{n} layers: exit {r.returncode}\n{r.stderr}")
+        j = json.loads(done.read_text())
         if not j["reference_flow"]["converged"]:
             print(f"  warning: {n} layers: the reference flow did not converge", file=sys.stderr)
         ic = j["critical_gradient_analytic"]
@@ -97,7 +101,7 @@ def main():
                "intersection_vs_classical": j["critical_gradient"] / ic - 1,
                "bulk_band_vs_classical": j["bulk_band"]["relative_difference"] if j.get("bulk_band") else None,
                "floor_layer_share": floor, "top_layer_share": top,
-               "lbm_steps": j["reference_flow"]["lbm_steps"], "wall_time_s": time.time() - t0}
+               "lbm_steps": j["reference_flow"]["lbm_steps"], "wall_time_s": j["wall_time_s"]}
         rows.append(row)
         print(f"[{len(rows)}/{len(a.layers)}] {n:3d} layers ({row['grains']} grains): dL {1e3 * row['sample_length_m']:.2f} mm, "
               f"n {row['porosity_lattice']:.4f}, classical {ic:.4f}, intersection {row['intersection']:.4f} "
