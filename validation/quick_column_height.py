@@ -19,6 +19,12 @@ reports/fig_column_height.py's figure.
       [--layers 8,15,30,60] [--fit-from 15] [--out validation/out] [--reuse] [--plot-only]
 
 Long: about 9 min on one core for the default columns (the 60-layer one 5 min). A line per column.
+
+Up to 60 layers. A taller column settles under its own weight by ~1 % of a lattice spacing before
+it is voxelized, and the crystal being aligned with the lattice, whole layers of grains flip
+voxels together: at 100 layers (57 min) the lower half's grains take 1.07-1.09 and the upper
+half's 0.94-1.01 of the median seepage force, lattice porosity 0.2664 against the geometric
+0.2626, and the intersection lands at +1.6 %: no longer a homogeneous sample on the lattice.
 """
 import argparse
 import csv
