@@ -32,14 +32,13 @@ def draw(validation_dir, out_dir, fit_from=15):
     if "bulk_band_vs_classical" in t and t["bulk_band_vs_classical"].dtype != object:  # empty where no band
         bb = [100 * float(v) for v in t["bulk_band_vs_classical"]]
         ax.plot(xs, bb, "s", mfc="none", color=style.color(1), label="bulk band: intersection vs its own classical")
-    sel = [(n, g) for n, g in zip(layers, gap) if n >= fit_from]
-    a, c = analysis.height_fit(*zip(*sel)) if len(sel) >= 2 else (None, None)
+    a, c, fitted = analysis.height_fit(layers, gap, fit_from)
     rows = [[n, g] for n, g in zip(layers, gap)]
     if a is not None:
         grid = [0.0, max(xs) * 1.05]
         ax.plot(grid, [a + c * x for x in grid], "--", color=style.color(0), lw=0.9,
                 label=f"fit ({fit_from}+ layers): {a:+.2f} % {c:+.0f} % / layers")
-        sec.tables.append(("fit gap = a + c / layers (%)", ["a (infinite column)", "c", "columns fitted"], [[a, c, len(sel)]]))
+        sec.tables.append(("fit gap = a + c / layers (%)", ["a (infinite column)", "c", "columns fitted"], [[a, c, fitted]]))
     for n, x, g in zip(layers, xs, gap):
         ax.annotate(f"{n}", (x, g), textcoords="offset points", xytext=(5, -10), fontsize=8)
     ax.set_xlim(left=0)

@@ -36,6 +36,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "scenes/quick/fcc-30.toml"
 GENERATOR = ROOT / "scenes/quick/make_fcc_column.py"
+sys.path.insert(0, str(ROOT / "reports"))  # the figure and its fit live in the reports
 
 
 def layers_arg(text):
@@ -118,11 +119,9 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    fit = [(r["layers"], 100 * r["intersection_vs_classical"]) for r in rows if r["layers"] >= a.fit_from]
-    if len(fit) >= 2:
-        sys.path.insert(0, str(ROOT / "reports"))
-        from qsreport.analysis import height_fit  # the figure's fit, one implementation
-        c0, c1 = height_fit(*zip(*fit))
+    from qsreport.analysis import height_fit  # the figure's fit, one implementation
+    c0, c1, _ = height_fit([r["layers"] for r in rows], [100 * r["intersection_vs_classical"] for r in rows], a.fit_from)
+    if c0 is not None:
         print(f"\nintersection / classical - 1 = {c0:+.2f} % {c1:+.1f} % / layers (columns of >= {a.fit_from} layers): "
               f"an infinitely tall column gives {c0:+.2f} %")
     print(f"wrote {path}")
@@ -134,7 +133,6 @@ def main():
 def plot(out_dir, fit_from):
     """reports/fig_column_height.py draws the CSV (the reports own the figures)."""
     try:
-        sys.path.insert(0, str(ROOT / "reports"))
         import fig_column_height
     except ImportError as e:  # matplotlib missing: the table and the CSV are the result
         print(f"no plot ({e})")

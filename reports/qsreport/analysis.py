@@ -82,16 +82,21 @@ def fit_slices(stress, slice_fits=None):
     return fits, intersection([f["intercept"] for f in inc], [f["slope"] for f in inc])
 
 
-# ---- Fig. 4b: grading curve ---------------------------------------------------------------
+# ---- column height (validation/quick_column_height.py) ------------------------------------
 
-def height_fit(layers, gaps):
-    """Least squares gap = a + c / layers over columns of `layers` layers: (a, c), a being the gap of
-    an infinitely tall column; (None, None) with fewer than two distinct heights."""
-    x = 1.0 / np.asarray(layers, dtype=float)
+def height_fit(layers, gaps, fit_from=0):
+    """Least squares gap = a + c / layers over the columns of at least `fit_from` layers: (a, c,
+    columns fitted), a being the gap of an infinitely tall column; a and c are None with fewer
+    than two distinct heights."""
+    sel = [(n, g) for n, g in zip(layers, gaps) if n >= fit_from]
+    x = np.array([1.0 / n for n, _ in sel])
     if len(np.unique(x)) < 2:
-        return None, None
-    return fit_line(x, gaps)
+        return None, None, len(sel)
+    a, c = fit_line(x, [g for _, g in sel])
+    return a, c, len(sel)
 
+
+# ---- Fig. 4b: grading curve ---------------------------------------------------------------
 
 def beta_cdf(d, d_min, d_max, a, b):
     """Target cumulative fraction passing: regularized incomplete beta of the reduced diameter."""

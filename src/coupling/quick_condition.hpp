@@ -95,7 +95,8 @@ struct LinearityCheck {
 // The slice lines meet where the bulk layers go quick, so the intersection, read in the mean
 // gradient, falls below the whole-sample classical value by about that ratio: 1.12 with dL to the
 // top of the highest grain (intersection -3.2 % on paper-200), 1.03 with dL to the mean free
-// surface (-0.7 %), whose loose part is then mostly outside dL. BulkBand measures it: the band from one d_max above the floor to one d_max below the top of the highest grain
+// surface (-0.7 %), whose loose part is then mostly outside dL. BulkBand measures it: the band
+// from one d_max above the floor to one d_max below the top of the highest grain
 // (YADE's band rule, as in reference_cases/yade/packing and the Carman-Kozeny cases; not
 // dem::measure_packing's, which stops d_max below the mean free surface), its geometric porosity (exact sphere-slab volumes), and the
 // band's gradient over the mean gradient, from the reference flow's grain forces (each grain's
