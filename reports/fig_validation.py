@@ -5,7 +5,7 @@ OpenFOAM, sphere-array drag against Zick & Homsy (1982), and YADE against quicks
 and forces. Each part is skipped with a note when its input is missing.
 
     fig_validation.py --validation validation/out [--runs out] [--out reports/out]
-        [--zick-homsy ../shared/reference/zick-homsy-1982-simple-cubic.csv]
+        [--zick-homsy reference_cases/literature/zick-homsy-1982-simple-cubic.csv]
         [--openfoam reference_cases/openfoam/poiseuille/profile.csv] [--yade reference_cases/yade]
 """
 import argparse
@@ -369,7 +369,7 @@ def main(argv=None):
     p.add_argument("--validation", default="validation/out")
     p.add_argument("--runs", default="out")
     p.add_argument("--out", default="reports/out")
-    p.add_argument("--zick-homsy", default=str(load.default_shared_reference() / ZH_NAME))
+    p.add_argument("--zick-homsy", default=str(load.literature_dir() / ZH_NAME))
     p.add_argument("--openfoam", default=str(load.REPO / "reference_cases/openfoam/poiseuille/profile.csv"))
     p.add_argument("--yade", default=str(load.REPO / "reference_cases/yade"))
     a = p.parse_args(argv)

@@ -122,7 +122,7 @@ def main(argv=None):
     p.add_argument("--validation", default="validation/out")
     p.add_argument("--out", default="reports/out")
     p.add_argument("--history", default=None, help="SQLite accuracy history (skipped when absent)")
-    p.add_argument("--zick-homsy", default=str(load.default_shared_reference() / fig_validation.ZH_NAME))
+    p.add_argument("--zick-homsy", default=str(load.literature_dir() / fig_validation.ZH_NAME))
     p.add_argument("--openfoam", default="reference_cases/openfoam/poiseuille/profile.csv")
     p.add_argument("--yade", default="reference_cases/yade")
     a = p.parse_args(argv)

@@ -60,7 +60,7 @@ def set_args(overrides):
 
 def resolve(case_dir, p):
     """Paths in a case.toml: './x' is in the case folder, anything else is from the repo root
-    (so '../shared/reference/...' is the shared reference folder beside the repo)."""
+    (the literature tables are under reference_cases/literature/)."""
     p = str(p)
     if p.startswith("./"):
         return (case_dir / p[2:]).resolve()
@@ -207,7 +207,7 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
             raise CaseError(f"{case.name}: reference file {p} not found")
         if p.suffix == ".csv":
             with open(p, newline="") as f:
-                rows = list(csv.DictReader(f))
+                rows = list(csv.DictReader(l for l in f if not l.startswith("#")))  # '#': the source line
             match = ref.get("match", {})
             hit = [r for r in rows if all(math.isclose(float(r[k]), float(v), rel_tol=1e-9) for k, v in match.items())]
             if len(hit) != 1:

@@ -38,7 +38,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-ZH = {0.125: 4.292}  # Zick & Homsy 1982, shared/reference/zick-homsy-1982-simple-cubic.csv
+ZH_CSV = ROOT / "reference_cases" / "literature" / "zick-homsy-1982-simple-cubic.csv"
+with open(ZH_CSV, newline="") as _f:  # Zick & Homsy 1982, Table 2: K by solid fraction (source line '#')
+    ZH = {float(r["solid_fraction"]): float(r["K"]) for r in csv.DictReader(l for l in _f if not l.startswith("#"))}
 COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
         "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value"]
 

@@ -26,12 +26,13 @@ def read_json(path):
 
 def read_csv(path, required=()):
     """CSV with a header row -> dict of column name -> numpy array (float where every value
-    parses, else str). Checks that the `required` columns are there."""
+    parses, else str). Checks that the `required` columns are there. Leading '#' lines (a
+    literature table's source line) are skipped."""
     path = Path(path)
     if not path.is_file():
         raise MissingInput(f"{path}: not found")
     with path.open(newline="") as f:
-        rows = list(csv.reader(f))
+        rows = list(csv.reader(l for l in f if not l.startswith("#")))
     if not rows:
         raise MissingInput(f"{path}: empty")
     header = [h.strip() for h in rows[0]]
@@ -139,5 +140,6 @@ def size_distribution(scene):
     return r
 
 
-def default_shared_reference():
-    return REPO.parent / "shared" / "reference"
+def literature_dir():
+    """The literature tables the reports compare with (in the repository, source cited inside)."""
+    return REPO / "reference_cases" / "literature"

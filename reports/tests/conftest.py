@@ -11,7 +11,7 @@ sys.path.insert(0, str(REPORTS))
 
 from qsreport import load  # noqa: E402
 
-ZH = load.default_shared_reference() / "zick-homsy-1982-simple-cubic.csv"
+ZH = load.literature_dir() / "zick-homsy-1982-simple-cubic.csv"
 
 
 @pytest.fixture

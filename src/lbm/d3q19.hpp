@@ -1,5 +1,5 @@
 #pragma once
-// D3Q19 velocity set, ordering A of shared/reference/literature.md: opposite directions are
+// D3Q19 velocity set, ordering A of docs/reference/literature.md: opposite directions are
 // adjacent pairs (1,2), (3,4), ... so opp(q) = q + 1 for odd q, q - 1 for even q > 0.
 namespace qs::lbm::d3q19 {
 

@@ -4,7 +4,7 @@
 // (those entering from outside) are set so that rho, rho u_x, rho u_y, rho u_z at the node take
 // their prescribed values; u_z follows from the knowns.
 // Zou & He, Phys. Fluids 9:1591 (1997), doi:10.1063/1.869307; Hecht & Harting, J. Stat. Mech.
-// P01018 (2010), doi:10.1088/1742-5468/2010/01/P01018. Formulas: shared/reference/literature.md.
+// P01018 (2010), doi:10.1088/1742-5468/2010/01/P01018. Formulas: docs/reference/literature.md.
 // On shifted populations g = f - w (equilibrium.hpp): each unknown is set from its opposite, of
 // the same weight, so the formulas read the same in g; only the density sum takes the weights'
 // share, K0 + 2 out = 1 + (K0_g + 2 out_g), so rho u_z = +-(drho - K0_g - 2 out_g) exactly.

@@ -1,5 +1,5 @@
 // Plane Poiseuille flow between halfway bounce-back walls: the exact solutions the scheme must
-// reproduce (shared/reference/literature.md, section 4, [NUM]).
+// reproduce (docs/reference/literature.md, section 4, [NUM]).
 #include <gtest/gtest.h>
 
 #include <cmath>
