@@ -46,6 +46,10 @@ Reader Reader::from_string(std::string_view text, std::string source) {
   }
 }
 
+Reader Reader::from_table(toml::table t, std::string source, std::filesystem::path dir) {
+  return Reader(std::move(t), std::move(source), std::move(dir));
+}
+
 void Reader::apply_override(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)

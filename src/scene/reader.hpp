@@ -31,6 +31,8 @@ class Reader {
   // Parses a file; a syntax error becomes InputError "file:line:col: message".
   static Reader from_file(const std::filesystem::path& path);
   static Reader from_string(std::string_view text, std::string source = "<string>");
+  // An already built table (e.g. the Python module's dict scene); relative paths resolve against dir.
+  static Reader from_table(toml::table t, std::string source, std::filesystem::path dir);
 
   // --set key=value: value is parsed as a TOML value (number, string in quotes, bool, array);
   // a bare word that is not valid TOML is taken as a string.
