@@ -1,4 +1,11 @@
-add_executable(quicksand main.cpp deposition.cpp run_flow.cpp run_packing.cpp run_quick.cpp guards.cpp)
-target_link_libraries(quicksand PRIVATE qs_scene qs_io qs_lbm qs_geometry qs_dem qs_coupling
-  CLI11::CLI11 OpenMP::OpenMP_CXX qs_warnings qs_opt)
-target_compile_definitions(quicksand PRIVATE QS_VERSION="${PROJECT_VERSION}")
+# qs_app: the drivers (read a scene, wire the stages, write the outputs), shared by the command
+# line and the Python module (python/). quicksand: the command line, main.cpp alone.
+add_library(qs_app STATIC deposition.cpp run_flow.cpp run_packing.cpp run_quick.cpp run_scene.cpp guards.cpp
+  tables.cpp version.cpp)
+target_link_libraries(qs_app PUBLIC qs_scene qs_io qs_lbm qs_geometry qs_dem qs_coupling OpenMP::OpenMP_CXX
+  PRIVATE qs_warnings qs_opt)
+# Read by version.cpp alone (qs::app::version()).
+target_compile_definitions(qs_app PRIVATE QS_VERSION="${PROJECT_VERSION}")
+
+add_executable(quicksand main.cpp)
+target_link_libraries(quicksand PRIVATE qs_app CLI11::CLI11 qs_warnings qs_opt)

@@ -1,7 +1,12 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "io/json_out.hpp"
+#include "io/spheres_csv.hpp"
+#include "lbm/scheme_info.hpp"
 #include "scene/reader.hpp"
 
 namespace qs::app {
@@ -13,12 +18,47 @@ struct RunOptions {
   bool quiet = false;
 };
 
+// One of a run's CSV files as data: its header and its rows (every value a double; integer
+// columns such as id or slice hold whole numbers).
+struct Table {
+  std::string name;  // the file's stem: "forces" is forces.csv
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+// What a run wrote: result.json's content and its CSV files.
+struct RunOutput {
+  io::Json result;
+  std::vector<Table> tables;
+  const Table* table(std::string_view name) const;  // nullptr if the run has none of that name
+};
+
+// Writes a table as CSV, every value with {:.10g} (integers print as integers).
+void write_csv(const std::filesystem::path& path, const Table& t);
+// Spheres tables (x, y, z, d) are written by io::write_spheres_csv (17 digits, exact read-back).
+Table spheres_table(std::string name, const std::vector<io::SphereRow>& rows);
+std::vector<io::SphereRow> sphere_rows(const Table& t);
+
 // Each driver validates its scene (Reader::finish() before any long work), runs, writes
-// out_dir/result.json and its other files. Errors are thrown (InputError, DivergenceError).
-void run_flow(const scene::Reader& scene, const RunOptions& opt);
-void run_packing(const scene::Reader& scene, const RunOptions& opt);
-void run_quick(const scene::Reader& scene, const RunOptions& opt);
-// `quicksand schemes`: every registered collision operator, solid and pressure boundary.
+// out_dir/result.json and its other files, and returns the same data. Errors are thrown
+// (InputError, DivergenceError).
+//   flow:            result.json; profile.csv (channel, duct), forces.csv (packing)
+//   packing:         result.json, initial_spheres.csv, spheres.csv, grains.vtp (not a table)
+//   quick_condition: result.json, spheres.csv, forces.csv, stress.csv
+RunOutput run_flow(const scene::Reader& scene, const RunOptions& opt);
+RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt);
+RunOutput run_quick(const scene::Reader& scene, const RunOptions& opt);
+
+// Reads the scene's kind and name and hands it to its driver. opt.scene_name is filled in; an
+// empty opt.out_dir becomes out/<scene name>.
+RunOutput run_scene(const scene::Reader& scene, RunOptions opt);
+
+// Every registered collision operator, solid and pressure boundary (lbm::all_schemes(), without
+// the schemes' headers); `quicksand schemes` prints them.
+std::vector<lbm::SchemeInfo> all_schemes();
 void print_schemes();
+
+// The version string ("0.1.0"): the one place that knows where it comes from.
+std::string version();
 
 }  // namespace qs::app

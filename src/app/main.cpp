@@ -7,11 +7,10 @@
 
 #include "app/drivers.hpp"
 #include "core/error.hpp"
-#include "scene/common.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"quicksand: DEM-LBM prediction of the quick condition (boiling onset) in sands"};
-  app.set_version_flag("--version", std::string("quicksand ") + QS_VERSION);
+  app.set_version_flag("--version", "quicksand " + qs::app::version());
   app.require_subcommand(1);
 
   std::string scene_path, out_dir;
@@ -37,15 +36,11 @@ int main(int argc, char** argv) {
     }
     auto reader = qs::scene::Reader::from_file(scene_path);
     for (const auto& s : sets) reader.apply_override(s);
-    const std::string kind = qs::scene::read_kind(reader);
     qs::app::RunOptions opt;
-    opt.scene_name = qs::scene::read_name(reader, "unnamed");
-    opt.out_dir = out_dir.empty() ? std::filesystem::path("out") / opt.scene_name : std::filesystem::path(out_dir);
+    opt.out_dir = out_dir;  // empty: out/<scene name>
     opt.quiet = quiet;
     opt.scene_path = scene_path;
-    if (kind == "flow") qs::app::run_flow(reader, opt);
-    else if (kind == "packing") qs::app::run_packing(reader, opt);
-    else qs::app::run_quick(reader, opt);
+    qs::app::run_scene(reader, opt);
     return 0;
   } catch (const qs::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -16,7 +16,7 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
   io::Json j;
   j["kind"] = kind;
   j["name"] = name;
-  j["version"] = QS_VERSION;
+  j["version"] = version();
   j["scene"] = opt.scene_path;
   return j;
 }

@@ -2,7 +2,6 @@
 // for channels and ducts, forces.csv for packings).
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -35,7 +34,7 @@ double duct_flow_rate(double G, double mu, double s) {
 
 }  // namespace
 
-void run_flow(const scene::Reader& reader, const RunOptions& opt) {
+RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch total;
   const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_flow_scene(reader, names);
@@ -195,6 +194,7 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const double drive_lu = fz == lbm::Face::pressure ? dp_lu * area_lu : G_lu * double(topo.size());
   const double porosity = double(topo.size()) / cells;
 
+  std::vector<Table> tables;
   io::Json j = result_header("flow", sc.name, opt);
   j["porosity"] = porosity;
   j["solid_fraction"] = geo.type == "sphere_array" ? geo.solid_fraction : 1 - porosity;
@@ -253,9 +253,7 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
     j["flow_rate"] = Q;
     j["flow_rate_exact"] = Qex;
     j["flow_rate_error"] = (Q - Qex) / Qex;
-    std::filesystem::create_directories(opt.out_dir);
-    std::ofstream prof(opt.out_dir / "profile.csv");
-    prof << "x,u,u_exact\n";
+    Table prof{"profile", {"x", "u", "u_exact"}, {}};
     double e2 = 0, n2 = 0;
     const int jmid = grid.ny / 2;
     for (int i = 0; i < grid.nx; ++i) {
@@ -270,25 +268,26 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
                  std::pow(n, 3);
         ue = 16 * G_si * a * a / (mu * std::pow(M_PI, 3)) * sum;
       }
-      prof << fmt::format("{:.10g},{:.10g},{:.10g}\n", x, uu, ue);
+      prof.rows.push_back({x, uu, ue});
       e2 += (uu - ue) * (uu - ue);
       n2 += ue * ue;
     }
     j["profile_l2_error"] = std::sqrt(e2 / n2);
+    write_csv(opt.out_dir / "profile.csv", prof);
+    tables.push_back(std::move(prof));
     j["geometry"]["width"] = w;
     j["geometry"]["nodes"] = duct ? geo.nodes_per_side : geo.nodes_per_width;
   }
   if (geo.type == "packing") {
-    std::filesystem::create_directories(opt.out_dir);
-    std::ofstream fc(opt.out_dir / "forces.csv");
-    fc << "id,d,x,y,z,fx,fy,fz\n";
+    Table fc{"forces", {"id", "d", "x", "y", "z", "fx", "fy", "fz"}, {}};
     for (std::size_t i = 0; i < spheres.size(); ++i) {
       const auto& s = spheres[i];
       const auto& f = forces[i].force;
-      fc << fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", i, 2 * s.radius, s.centre[0],
-                        s.centre[1], s.centre[2], units.force_to_si(f[0]), units.force_to_si(f[1]),
-                        units.force_to_si(f[2]));
+      fc.rows.push_back({double(i), 2 * s.radius, s.centre[0], s.centre[1], s.centre[2], units.force_to_si(f[0]),
+                         units.force_to_si(f[1]), units.force_to_si(f[2])});
     }
+    write_csv(opt.out_dir / "forces.csv", fc);
+    tables.push_back(std::move(fc));
     j["geometry"]["file"] = geo.file.string();
     j["geometry"]["spheres"] = spheres.size();
     j["geometry"]["nodes_per_d_min"] = geo.nodes_per_d_min;
@@ -299,10 +298,13 @@ void run_flow(const scene::Reader& reader, const RunOptions& opt) {
   j["wall_time_s"] = total.seconds();
   io::write_json(opt.out_dir / "result.json", j);
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
+  return {std::move(j), std::move(tables)};
 }
 
+std::vector<lbm::SchemeInfo> all_schemes() { return lbm::all_schemes(); }
+
 void print_schemes() {
-  for (const auto& s : lbm::all_schemes()) {
+  for (const auto& s : all_schemes()) {
     fmt::print("{:<18} {:<22} order {}\n", s.kind, s.name, s.order);
     fmt::print("{:<18} {:<22} {}\n", "", "", s.summary);
     fmt::print("{:<18} {:<22} ref: {}\n", "", "", s.reference);

@@ -37,15 +37,17 @@ std::vector<io::SphereRow> rows(const dem::Simulation& sim) {
 
 }  // namespace
 
-void run_packing(const scene::Reader& scene, const RunOptions& opt) {
+RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   Stopwatch total;
   const scene::PackingScene sc = scene::read_packing_scene(scene);
   if (!(sc.gravity.g > 0.0)) scene.fail("gravity.g", "must be > 0 for a deposition");
   scene.finish();
   Progress progress(opt.quiet);
+  std::vector<Table> tables;
 
   auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress, [&](const dem::Simulation& placed) {
-    io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", rows(placed));
+    tables.push_back(spheres_table("initial_spheres", rows(placed)));
+    io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", sphere_rows(tables.back()));
     progress.line("packing '{}': {} grains, {:g}-{:g} mm, box {:g} x {:g} mm, initial top {:.4g} mm", sc.name,
                   sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
                   placed.top() * 1e3);
@@ -78,7 +80,7 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
   io::Json j;
   j["kind"] = "packing";
   j["name"] = sc.name;
-  j["version"] = QS_VERSION;
+  j["version"] = version();
   j["scene"] = scene.source();
   j["converged"] = stages.back().relax.converged;
   j["porosity"] = pm.porosity;
@@ -143,7 +145,8 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
   io::Json st = io::Json::array();
   for (const auto& s : stages) st.push_back(stage_json(s));
 
-  io::write_spheres_csv(opt.out_dir / "spheres.csv", rows(sim));
+  tables.push_back(spheres_table("spheres", rows(sim)));
+  io::write_spheres_csv(opt.out_dir / "spheres.csv", sphere_rows(tables.back()));
   std::vector<double> dvals(g.d.begin(), g.d.end()), vel, omega;
   for (std::size_t i = 0; i < g.size(); ++i)
     for (int k = 0; k < 3; ++k) {
@@ -158,6 +161,7 @@ void run_packing(const scene::Reader& scene, const RunOptions& opt) {
   io::write_json(opt.out_dir / "result.json", j);
   progress.line("porosity {:.4f} (bulk band {:.3g}-{:.3g} mm), coordination {:.3f}, height {:.4g} mm, wrote {}",
                 pm.porosity, pm.band_lo * 1e3, pm.band_hi * 1e3, pm.coordination, height * 1e3, opt.out_dir.string());
+  return {std::move(j), std::move(tables)};
 }
 
 }  // namespace qs::app

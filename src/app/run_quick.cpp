@@ -2,7 +2,6 @@
 // result.json, forces.csv, stress.csv, spheres.csv.
 #include <cmath>
 #include <fmt/format.h>
-#include <fstream>
 
 #include "app/deposition.hpp"
 #include "app/drivers.hpp"
@@ -17,7 +16,7 @@
 
 namespace qs::app {
 
-void run_quick(const scene::Reader& reader, const RunOptions& opt) {
+RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch total;
   const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_quick_scene(reader, names);
@@ -93,27 +92,29 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
   const auto R = coupling::run_quick_condition(std::move(q), progress);
 
   // ---- files
-  std::filesystem::create_directories(opt.out_dir);
+  std::vector<Table> tables;
   {
     std::vector<io::SphereRow> rows;
     for (std::size_t k = 0; k < R.positions.size(); ++k)
       rows.push_back({R.positions[k][0], R.positions[k][1], R.positions[k][2], R.diameters[k]});
-    io::write_spheres_csv(opt.out_dir / "spheres.csv", rows);
-    std::ofstream f(opt.out_dir / "forces.csv");
-    f << "id,d,x,y,z,fx,fy,fz,fz_over_weight\n";
+    Table f{"forces", {"id", "d", "x", "y", "z", "fx", "fy", "fz", "fz_over_weight"}, {}};
     for (std::size_t k = 0; k < R.positions.size(); ++k) {
       const auto& F = R.reference.force[k];
-      f << fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", k, R.diameters[k],
-                       R.positions[k][0], R.positions[k][1], R.positions[k][2], F[0], F[1], F[2],
-                       F[2] / R.submerged_weight[k]);
+      f.rows.push_back({double(k), R.diameters[k], R.positions[k][0], R.positions[k][1], R.positions[k][2], F[0], F[1],
+                        F[2], F[2] / R.submerged_weight[k]});
     }
-    std::ofstream s(opt.out_dir / "stress.csv");
-    s << "i,slice,z_min,z_max,sigma_zz,sigma_zz_normalized,weight_above,moving,fitted\n";
+    Table s{"stress", {"i", "slice", "z_min", "z_max", "sigma_zz", "sigma_zz_normalized", "weight_above", "moving", "fitted"}, {}};
     for (const auto& p : R.ramp)
       for (std::size_t k = 0; k < p.stress.size(); ++k)
-        s << fmt::format("{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{}\n", p.i, k, p.stress[k].z_min,
-                         p.stress[k].z_max, p.stress[k].sigma_zz, p.stress[k].sigma_zz / R.sigma_bottom_0,
-                         p.stress[k].weight_above, p.moving ? 1 : 0, p.fitted ? 1 : 0);
+        s.rows.push_back({p.i, double(k), p.stress[k].z_min, p.stress[k].z_max, p.stress[k].sigma_zz,
+                          p.stress[k].sigma_zz / R.sigma_bottom_0, p.stress[k].weight_above, p.moving ? 1.0 : 0.0,
+                          p.fitted ? 1.0 : 0.0});
+    tables.push_back(spheres_table("spheres", rows));
+    io::write_spheres_csv(opt.out_dir / "spheres.csv", rows);
+    write_csv(opt.out_dir / "forces.csv", f);
+    write_csv(opt.out_dir / "stress.csv", s);
+    tables.push_back(std::move(f));
+    tables.push_back(std::move(s));
   }
   io::Json j = result_header("quick_condition", sc.name, opt);
   j["critical_gradient"] = R.i_c_intersection;
@@ -207,6 +208,7 @@ void run_quick(const scene::Reader& reader, const RunOptions& opt) {
                   R.bulk.z_lo * 1e3, R.bulk.z_hi * 1e3, R.bulk.porosity, R.bulk.gradient_ratio, R.bulk.i_c_local,
                   R.bulk.i_c_analytic, 100 * bulk_difference);
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
+  return {std::move(j), std::move(tables)};
 }
 
 }  // namespace qs::app
