@@ -24,6 +24,7 @@ build: deps $(BUILD)/CMakeCache.txt
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	$(PY) -m pytest -q reports/tests
+	PYTHONPATH=$(BUILD)/python QS_BUILD=$(BUILD) $(PY) -m pytest -q python/tests
 	$(MAKE) --no-print-directory validate-quick
 
 # The main job: the paper's scene at a resolution that runs in minutes on 2 cores.
