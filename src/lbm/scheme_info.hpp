@@ -5,6 +5,10 @@
 // inline into the sweep: left to GCC's unit-growth budget, solver.cpp's 24 instantiations made
 // the choice flip with unrelated edits (BGK measured 1.45x slower as an out-of-line call).
 #define QS_LBM_KERNEL [[gnu::always_inline]] inline
+// Put before every loop over directions in a collision operator: the simd sweep vectorizes across
+// nodes (one node per lane) only when each node's loops are unrolled completely, and GCC's own
+// limits (16 iterations, 200 insns) stop short of a 19-direction loop.
+#define QS_LBM_UNROLL _Pragma("GCC unroll 19")
 
 namespace qs::lbm {
 

@@ -1,8 +1,14 @@
 #include "lbm/solver.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "lbm/d3q19.hpp"
 #include "lbm/equilibrium.hpp"
@@ -17,17 +23,110 @@ using namespace d3q19;
 // than it saves, and on a loaded machine a descheduled thread stalls every barrier.
 constexpr std::size_t kParallelMin = 32768;
 
+// 64-byte aligned storage: a block of nodes of one direction is then exactly one cache line.
+template <class T>
+struct Aligned64 {
+  using value_type = T;
+  Aligned64() = default;
+  template <class U>
+  Aligned64(const Aligned64<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
+  bool operator==(const Aligned64&) const { return true; }
+};
+template <class T>
+using AlignedVector = std::vector<T, Aligned64<T>>;
+
 // The population arrays hold g_q = f_q - w_q rho0 (rho0 = 1), in Real, and every scheme works on
 // g (equilibrium.hpp): in float an absolute f ~ w_q cannot resolve the ~1e-6 relative
 // non-equilibrium of creeping flow, and the steady residual stalled at 1e-6 to 4e-4
 // (tests/unit/lbm/test_float_shift.cpp).
 
+// Streaming stores of one 64-byte block (a cache line, dst 64-byte aligned): the next sweep reads
+// the other lattice, so the line need not be fetched before it is written (no write-allocate)
+// nor kept in cache.
+template <class Real>
+inline void stream_block(Real* dst, const Real* src) {
+#if defined(__AVX512F__)
+  if constexpr (std::is_same_v<Real, double>) _mm512_stream_pd(dst, _mm512_load_pd(src));
+  else _mm512_stream_ps(dst, _mm512_load_ps(src));
+#elif defined(__AVX__)
+  for (int h = 0; h < 2; ++h) {
+    if constexpr (std::is_same_v<Real, double>) _mm256_stream_pd(dst + 4 * h, _mm256_load_pd(src + 4 * h));
+    else _mm256_stream_ps(dst + 8 * h, _mm256_load_ps(src + 8 * h));
+  }
+#elif defined(__SSE2__)
+  constexpr int L = 16 / sizeof(Real);
+  for (int h = 0; h < 64 / 16; ++h) {
+    if constexpr (std::is_same_v<Real, double>) _mm_stream_pd(dst + L * h, _mm_load_pd(src + L * h));
+    else _mm_stream_ps(dst + L * h, _mm_load_ps(src + L * h));
+  }
+#else
+  std::memcpy(dst, src, 64);
+#endif
+}
+inline void stream_fence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
+// dst[l] = base[ix[l]], l < 8. (The AVX-512 gather and 8 scalar loads measured the same on the
+// bench, Zen 4/5 class; the intrinsic keeps it one instruction where there is one.)
+template <class Real>
+QS_LBM_KERNEL void gather8(Real* dst, const Real* base, const int32_t* ix) {
+#if defined(__AVX512F__)
+  const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ix));
+  // The masked forms: GCC 12's unmasked ones warn of an uninitialized source.
+  if constexpr (std::is_same_v<Real, double>)
+    _mm512_storeu_pd(dst, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, i, base, 8));
+  else
+    _mm256_storeu_ps(dst, _mm256_mmask_i32gather_ps(_mm256_setzero_ps(), 0xFF, i, base, 4));
+#else
+  for (int l = 0; l < 8; ++l) dst[l] = base[ix[l]];
+#endif
+}
+
+// A solid scheme may declare `static constexpr bool kHalfway = true`: its incoming() is
+// f*_opp(q)(x), which the simd sweep then takes from the pull plan instead of calling it per link.
+template <class S>
+constexpr bool declares_halfway() {
+  if constexpr (requires { S::kHalfway; }) return S::kHalfway;
+  else return false;
+}
+template <class S>
+inline constexpr bool kHalfway = declares_halfway<S>();
+
+enum class Kernel { reference, simd };
+
+Kernel kernel_from(const std::string& name) {
+  std::string k = name;
+  if (k.empty()) {
+    const char* e = std::getenv("QS_LBM_KERNEL");  // the benchmark's switch; the default otherwise
+    k = e && *e ? e : "simd";
+  }
+  if (k == "simd") return Kernel::simd;
+  if (k == "reference") return Kernel::reference;
+  throw std::invalid_argument("unknown LBM kernel '" + k + "' (simd | reference)");
+}
+
 template <class Real, class Coll, class Solid, class Pres>
 class Solver final : public FlowSolver {
+  // Nodes per block of the simd kernel: one cache line of one direction.
+  static constexpr std::size_t W = 64 / sizeof(Real);
+  static_assert(Topology::kStrideAlign % W == 0);
+
  public:
   Solver(const Topology& t, const SchemeChoice& s, const CollisionParams& p)
-      : topo_(t), schemes_(s), coll_(p), N_(t.size()), a_(std::size_t(Q) * N_), b_(std::size_t(Q) * N_),
-        mask_(N_, Real(1)) {
+      : topo_(t), schemes_(s), coll_(p), kernel_(kernel_from(s.kernel)), N_(t.size()), S_(t.stride()),
+        a_(std::size_t(Q) * S_, Real(0)), b_(std::size_t(Q) * S_, Real(0)), mask_(N_, Real(1)) {
+    // Streaming stores pay off once a lattice no longer fits the last-level cache: below that the
+    // next sweep would find B in cache, and a streamed line must come back from memory.
+    const char* e = std::getenv("QS_LBM_STREAM_STORES");
+    const std::size_t bytes = a_.size() * sizeof(Real);
+    stream_stores_ = e && *e ? std::atoi(e) != 0 : bytes > kStreamStoreMin;
+    if (!t.has_group_plan()) kernel_ = Kernel::reference;  // a lattice beyond int32_t slots
+    schemes_.kernel = kernel_ == Kernel::simd ? "simd" : "reference";  // what runs, for the record
     initialize(1.0, 1.0, {0, 0, 0});
   }
 
@@ -45,9 +144,11 @@ class Solver final : public FlowSolver {
     for (int a = 0; a < 3; ++a) F_[a] = Real(f[a]);
   }
   void set_body_force_layers(int k_lo, int k_hi) override {
+    mask_all_ = true;
     for (std::size_t n = 0; n < N_; ++n) {
       const int k = topo_.coord(n)[2];
       mask_[n] = (k >= k_lo && k < k_hi) ? Real(1) : Real(0);
+      if (mask_[n] == Real(0)) mask_all_ = false;
     }
   }
   void set_pressure_densities(double r0, double r1) override {
@@ -61,14 +162,14 @@ class Solver final : public FlowSolver {
     for (std::size_t n = 0; n < N_; ++n) {
       const double t = nz > 1 ? double(topo_.coord(n)[2]) / double(nz - 1) : 0.0;
       const Real drho = Real((r0 - 1.0) + (r1 - r0) * t);
-      for (int q = 0; q < Q; ++q) a_[std::size_t(q) * N_ + n] = feq_shifted<Real>(q, drho, uu, usq);
+      for (int q = 0; q < Q; ++q) a_[std::size_t(q) * S_ + n] = feq_shifted<Real>(q, drho, uu, usq);
     }
     steps_ = 0;
   }
 
   void scale_deviation(double sc) override {
     const Real s = Real(sc);
-    for (Real& g : a_) g *= s;  // g is already f - w rho0
+    for (Real& g : a_) g *= s;  // g is already f - w rho0 (the padding stays 0)
   }
 
   Moments moments() const override {
@@ -106,8 +207,8 @@ class Solver final : public FlowSolver {
     // Serial, in link order: the same bits on every run whatever the thread count.
     for (const Link& l : topo_.links()) {
       const int o = opp[l.q];  // the direction pointing into the solid
-      const double fin = double(Solid::template incoming<Real>(b_ready(), N_, topo_.nbr(), std::size_t(l.node), l.q, l));
-      const double fout = double(a_[std::size_t(o) * N_ + std::size_t(l.node)]);
+      const double fin = double(Solid::template incoming<Real>(b_ready(), S_, topo_.nbr(), std::size_t(l.node), l.q, l));
+      const double fout = double(a_[std::size_t(o) * S_ + std::size_t(l.node)]);
       // Relative to the rest state (rho0 = 1): a grain whose voxels touch another's has an open
       // lattice surface, and the ambient pressure rho0/3 on it would give a large spurious force
       // (it cancels between the two grains, not on each). The stored g = f - w are that already.
@@ -128,6 +229,12 @@ class Solver final : public FlowSolver {
       }
     }
     return out;
+  }
+
+  void populations(std::vector<double>& g) const override {
+    g.resize(std::size_t(Q) * N_);
+    for (int q = 0; q < Q; ++q)
+      for (std::size_t n = 0; n < N_; ++n) g[std::size_t(q) * N_ + n] = double(a_[std::size_t(q) * S_ + n]);
   }
 
   Health health() const override {
@@ -161,6 +268,11 @@ class Solver final : public FlowSolver {
   const SchemeChoice& schemes() const override { return schemes_; }
 
  private:
+  // Above this many bytes per lattice the simd kernel writes with streaming stores (see the
+  // constructor); about the last-level cache of the machines this was measured on.
+  static constexpr std::size_t kStreamStoreMin = std::size_t(32) << 20;
+  static constexpr std::size_t kPrefetchBlocks = 16;
+
   // The populations the next streaming reads (post-collision); bounce-back reads them too.
   const Real* b_ready() const { return a_.data(); }
 
@@ -168,7 +280,7 @@ class Solver final : public FlowSolver {
   inline void node_moments(std::size_t n, double& rho, double j[3]) const {
     double r = 0, jx = 0, jy = 0, jz = 0;
     for (int q = 0; q < Q; ++q) {
-      const double f = double(a_[std::size_t(q) * N_ + n]);
+      const double f = double(a_[std::size_t(q) * S_ + n]);
       r += f;
       jx += f * c[q][0];
       jy += f * c[q][1];
@@ -183,21 +295,48 @@ class Solver final : public FlowSolver {
 
   template <bool kForce>
   void sweep_all() {
-    sweep<kForce, -1>(0, topo_.bulk_end());
+    if (kernel_ == Kernel::simd) sweep_simd<kForce>(topo_.bulk_end());
+    else sweep<kForce, -1>(0, topo_.bulk_end());
     if (topo_.face(2) == Face::pressure) {
       sweep<kForce, 0>(topo_.bulk_end(), topo_.zmin_end());
       sweep<kForce, 1>(topo_.zmin_end(), N_);
     }
   }
 
-  // Fused pull-stream, boundary, collide. Side -1: bulk; 0/1: z-min/z-max pressure layer.
+  // Moments, force and collision of one node, on its post-streaming f (both kernels).
+  template <bool kForce>
+  QS_LBM_KERNEL void collide_node(Real* f, const Coll& coll, Real m) const {
+    Real drho = 0, jx = 0, jy = 0, jz = 0;
+    QS_LBM_UNROLL
+    for (int q = 0; q < Q; ++q) {
+      drho += f[q];
+      jx += f[q] * Real(c[q][0]);
+      jy += f[q] * Real(c[q][1]);
+      jz += f[q] * Real(c[q][2]);
+    }
+    const Real inv = Real(1) / (Real(1) + drho);
+    Real u[3] = {jx * inv, jy * inv, jz * inv};
+    Real F[3] = {0, 0, 0};
+    if constexpr (kForce) {
+      F[0] = m * F_[0];
+      F[1] = m * F_[1];
+      F[2] = m * F_[2];
+      u[0] += Real(0.5) * F[0] * inv;
+      u[1] += Real(0.5) * F[1] * inv;
+      u[2] += Real(0.5) * F[2] * inv;
+    }
+    coll.template collide<Real, kForce>(f, drho, u, F);
+  }
+
+  // The reference kernel: fused pull-stream, boundary, collide, one node at a time, a branch per
+  // population. Side -1: bulk; 0/1: z-min/z-max pressure layer (always this kernel: kOpen).
   template <bool kForce, int kSide>
   void sweep(std::size_t begin, std::size_t end) {
     const Real* A = a_.data();
     Real* B = b_.data();
     const int32_t* nb = topo_.nbr();
     const Link* links = topo_.links().data();
-    const std::size_t N = N_;
+    const std::size_t S = S_;
     const Real* mask = mask_.data();
     [[maybe_unused]] const Real drho_face = kSide >= 0 ? drho_face_[kSide] : Real(0);
     const Coll coll = coll_;
@@ -205,42 +344,126 @@ class Solver final : public FlowSolver {
     for (std::size_t n = begin; n < end; ++n) {
       Real f[Q];
       for (int q = 0; q < Q; ++q) {
-        const int32_t s = nb[std::size_t(q) * N + n];
-        if (s >= 0) f[q] = A[std::size_t(q) * N + std::size_t(s)];
+        const int32_t s = nb[std::size_t(q) * S + n];
+        if (s >= 0) f[q] = A[std::size_t(q) * S + std::size_t(s)];
         else if (s == Topology::kOpen) f[q] = Real(0);  // set by the pressure scheme
-        else f[q] = Solid::template incoming<Real>(A, N, nb, n, q, links[-s - 1]);
+        else f[q] = Solid::template incoming<Real>(A, S, nb, n, q, links[-s - 1]);
       }
       if constexpr (kSide >= 0) Pres::template complete<Real>(f, drho_face, kSide);
-      Real drho = 0, jx = 0, jy = 0, jz = 0;
-      for (int q = 0; q < Q; ++q) {
-        drho += f[q];
-        jx += f[q] * Real(c[q][0]);
-        jy += f[q] * Real(c[q][1]);
-        jz += f[q] * Real(c[q][2]);
-      }
-      const Real inv = Real(1) / (Real(1) + drho);
-      Real u[3] = {jx * inv, jy * inv, jz * inv};
-      Real F[3] = {0, 0, 0};
-      if constexpr (kForce) {
-        const Real m = mask[n];
-        F[0] = m * F_[0];
-        F[1] = m * F_[1];
-        F[2] = m * F_[2];
-        u[0] += Real(0.5) * F[0] * inv;
-        u[1] += Real(0.5) * F[1] * inv;
-        u[2] += Real(0.5) * F[2] * inv;
-      }
-      coll.template collide<Real, kForce>(f, drho, u, F);
-      for (int q = 0; q < Q; ++q) B[std::size_t(q) * N + n] = f[q];
+      collide_node<kForce>(f, coll, kForce ? mask[n] : Real(1));
+      for (int q = 0; q < Q; ++q) B[std::size_t(q) * S + n] = f[q];
     }
+  }
+
+  // The simd kernel, on [0, end) (no pressure face node) in blocks of W nodes (one cache line per
+  // direction). Per block: (1) pull every population along the topology's plan (topology.hpp):
+  // one contiguous load per direction and group of 8 nodes, or a gather; halfway bounce-back is
+  // part of the plan; (2) a scheme other than halfway bounce-back overwrites the block's links,
+  // a scalar loop over them only; (3) moments and collision, vectorized across the W nodes (one
+  // node per lane, the same operations in the same order as the reference kernel, so the same
+  // bits but for FMA contraction); (4) streaming (or plain) stores of the block.
+  // The < W nodes past the last whole block go through the reference kernel.
+  template <bool kForce>
+  void sweep_simd(std::size_t end) {
+    constexpr std::size_t G = Topology::kGroup;
+    static_assert(W % G == 0);
+    constexpr bool kPatch = !kHalfway<Solid>;
+    const Real* A = a_.data();
+    Real* B = b_.data();
+    const int32_t* nb = topo_.nbr();
+    const Link* links = topo_.links().data();
+    const int32_t* lb = topo_.link_begin();
+    const int32_t* gpull = topo_.group_pull();
+    const int32_t* gpool = topo_.group_pool();
+    const std::size_t S = S_;
+    const Real* mask = mask_.data();
+    const bool masked = kForce && !mask_all_;
+    const bool nt = stream_stores_;
+    const Coll coll = coll_;
+    const std::size_t nblk = end / W;
+#pragma omp parallel if (nblk * W > kParallelMin)
+    {
+#pragma omp for schedule(static) nowait
+      for (std::size_t b = 0; b < nblk; ++b) {
+        const std::size_t n0 = b * W;
+        if (b + kPrefetchBlocks < nblk) prefetch_block(A, gpull, gpool, n0 + kPrefetchBlocks * W);
+        alignas(64) Real fb[Q][W];
+        for (std::size_t l = 0; l < W; ++l) fb[0][l] = A[n0 + l];
+        for (std::size_t h = 0; h < W / G; ++h) {
+          const int32_t* gp = gpull + (n0 / G + h) * (Q - 1);
+          for (int q = 1; q < Q; ++q) {
+            const int32_t code = gp[q - 1];
+            Real* dst = &fb[q][G * h];
+            if (code >= 0) {
+              const Real* src = A + std::size_t(q) * S + std::size_t(code);
+              for (std::size_t l = 0; l < G; ++l) dst[l] = src[l];
+            } else {
+              gather8(dst, A, gpool + G * std::size_t(-code - 1));
+            }
+          }
+        }
+        if constexpr (kPatch) {
+          for (int32_t li = lb[n0], le = lb[n0 + W]; li < le; ++li) {
+            const Link& L = links[li];
+            fb[L.q][std::size_t(L.node) - n0] = Solid::template incoming<Real>(A, S, nb, std::size_t(L.node), L.q, L);
+          }
+        }
+        alignas(64) Real mb[W];
+        for (std::size_t l = 0; l < W; ++l) mb[l] = masked ? mask[n0 + l] : Real(1);
+        // Not omp simd: GCC 12 then fails to vectorize it ("no vectype"); as a plain loop it does.
+#pragma GCC ivdep
+        for (std::size_t l = 0; l < W; ++l) {
+          Real f[Q];
+          QS_LBM_UNROLL
+          for (int q = 0; q < Q; ++q) f[q] = fb[q][l];
+          collide_node<kForce>(f, coll, mb[l]);
+          QS_LBM_UNROLL
+          for (int q = 0; q < Q; ++q) fb[q][l] = f[q];
+        }
+        if (nt) {
+          for (int q = 0; q < Q; ++q) stream_block(B + std::size_t(q) * S + n0, fb[q]);
+        } else {
+          for (int q = 0; q < Q; ++q) std::memcpy(B + std::size_t(q) * S + n0, fb[q], sizeof(fb[q]));
+        }
+      }
+      if (nt) stream_fence();  // before the barrier: the next sweep's threads read these lines
+    }
+    if (nblk * W < end) sweep<kForce, -1>(nblk * W, end);
+  }
+
+  // Software prefetch of the lines a block will pull, and of its own lines (a link's
+  // bounce-back source), kPrefetchBlocks blocks ahead: the hardware prefetcher alone leaves the
+  // pulls waiting on memory with 19 rows read and 19 written at once (measured on the bench:
+  // 1.5x from the pulls' prefetch, 1.2x more from the own lines'; 8 to 32 blocks ahead the same).
+  QS_LBM_KERNEL void prefetch_block(const Real* A, const int32_t* gpull, const int32_t* gpool, std::size_t np) const {
+    constexpr std::size_t G = Topology::kGroup;
+    for (std::size_t h = 0; h < W / G; ++h) {
+      const int32_t* gp = gpull + (np / G + h) * (Q - 1);
+      for (int q = 1; q < Q; ++q) {
+        const int32_t code = gp[q - 1];
+        if (code >= 0) {
+          const Real* src = A + std::size_t(q) * S_ + std::size_t(code);
+          __builtin_prefetch(src);
+          __builtin_prefetch(src + G - 1);
+        } else {
+          const int32_t* ix = gpool + G * std::size_t(-code - 1);
+          __builtin_prefetch(A + ix[0]);
+          __builtin_prefetch(A + ix[G - 1]);
+        }
+      }
+    }
+    for (int q = 1; q < Q; ++q) __builtin_prefetch(A + std::size_t(q) * S_ + np);
   }
 
   const Topology& topo_;
   SchemeChoice schemes_;
   Coll coll_;
-  std::size_t N_;
-  std::vector<Real> a_, b_;
+  Kernel kernel_;
+  std::size_t N_, S_;  // fluid nodes, row stride of the population arrays (topo_.stride())
+  AlignedVector<Real> a_, b_;
   std::vector<Real> mask_;  // 1 where the body force acts, else 0
+  bool mask_all_ = true;    // mask_ is 1 everywhere (the simd kernel then does not read it)
+  bool stream_stores_ = false;
   Real F_[3] = {0, 0, 0};
   Real drho_face_[2] = {0, 0};  // imposed face densities minus rho0
   long steps_ = 0;

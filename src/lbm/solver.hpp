@@ -18,6 +18,11 @@ struct SchemeChoice {
   std::string solid = "halfway_bounce_back";
   std::string pressure = "zou_he";
   std::string precision = "double";  // double | float
+  // The sweep: "simd" (blocks of nodes, vectorized collision, the default) or "reference" (the
+  // node-by-node kernel it is tested against, tests/unit/lbm/test_kernel.cpp). Empty: the
+  // environment variable QS_LBM_KERNEL if set (how bench/run.sh times both), else "simd".
+  // FlowSolver::schemes() holds the kernel that runs.
+  std::string kernel = "";
 };
 
 struct ObjectForce {
@@ -60,6 +65,8 @@ class FlowSolver {
   // populations w_q rho0 (rho0 = 1) subtracted so that an ambient pressure exerts no force. Torques about
   // centres[id] (lattice coordinates, node (i,j,k) at (i+1/2, j+1/2, k+1/2)) when given.
   virtual std::vector<ObjectForce> object_forces(const std::vector<std::array<double, 3>>& centres) const = 0;
+  // The stored post-collision populations g_q = f_q - w_q rho0, g[q * size + n] (a copy).
+  virtual void populations(std::vector<double>& g) const = 0;
   virtual Health health() const = 0;
   virtual const Topology& topology() const = 0;
   virtual std::size_t memory_bytes() const = 0;

@@ -34,9 +34,13 @@ Topology::Topology(const DomainSpec& s)
   }
   const std::size_t N = coords_.size();
   if (N == 0) throw std::invalid_argument("Topology: no fluid node");
-  nbr_.assign(std::size_t(Q) * N, 0);
+  stride_ = (N + kStrideAlign - 1) / kStrideAlign * kStrideAlign;
+  const std::size_t S = stride_;
+  nbr_.assign(std::size_t(Q) * S, 0);
+  link_begin_.assign(N + 1, 0);
   const int dims[3] = {nx_, ny_, nz_};
   for (std::size_t n = 0; n < N; ++n) {
+    link_begin_[n] = int32_t(links_.size());
     nbr_[n] = int32_t(n);
     for (int q = 1; q < Q; ++q) {
       int src[3];
@@ -74,14 +78,49 @@ Topology::Topology(const DomainSpec& s)
           code = -int32_t(links_.size());
         }
       }
-      nbr_[std::size_t(q) * N + n] = code;
+      nbr_[std::size_t(q) * S + n] = code;
     }
   }
+  link_begin_[N] = int32_t(links_.size());
+  // Padding nodes (size() <= n < stride()) pull from themselves; no sweep reads them.
+  for (int q = 0; q < Q; ++q)
+    for (std::size_t n = N; n < S; ++n) nbr_[std::size_t(q) * S + n] = int32_t(n);
+
+  // The simd sweep's pull plan (topology.hpp). Consecutive nodes mostly pull from consecutive
+  // nodes (a run along x pulls from the neighbouring run): on the bench packing 48 % of the
+  // (group of 8, direction) pairs are such a run without a link and need one index instead of 8.
+  // The others get 8 absolute slots each; a link lane's is the halfway bounce-back source.
+  const std::size_t G = kGroup, ng = N / G;
+  if (std::size_t(Q) * S > std::size_t(std::numeric_limits<int32_t>::max())) return;  // no plan
+  group_pull_.assign(ng * (Q - 1), 0);
+  for (std::size_t g = 0; g < ng; ++g)
+    for (int q = 1; q < Q; ++q) {
+      const int32_t* nq = &nbr_[std::size_t(q) * S + G * g];
+      bool contiguous = nq[0] >= 0;
+      for (std::size_t l = 1; l < G && contiguous; ++l) contiguous = nq[l] == nq[0] + int32_t(l);
+      int32_t code;
+      if (contiguous) {
+        code = nq[0];
+      } else {
+        code = -int32_t(group_pool_.size() / G) - 1;
+        for (std::size_t l = 0; l < G; ++l) {
+          const std::size_t n = G * g + l;
+          const int32_t src = nq[l];
+          std::size_t slot;
+          if (src >= 0) slot = std::size_t(q) * S + std::size_t(src);
+          else if (src == kOpen) slot = std::size_t(q) * S + n;  // no source: any valid slot
+          else slot = std::size_t(opp[q]) * S + n;               // halfway bounce-back
+          group_pool_.push_back(int32_t(slot));
+        }
+      }
+      group_pull_[g * (Q - 1) + std::size_t(q - 1)] = code;
+    }
 }
 
 std::size_t Topology::memory_bytes() const {
   return nbr_.size() * sizeof(int32_t) + links_.size() * sizeof(Link) + coords_.size() * sizeof(coords_[0]) +
-         cell_node_.size() * sizeof(int32_t);
+         cell_node_.size() * sizeof(int32_t) + link_begin_.size() * sizeof(int32_t) +
+         (group_pull_.size() + group_pool_.size()) * sizeof(int32_t);
 }
 
 }  // namespace qs::lbm

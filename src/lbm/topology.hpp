@@ -1,10 +1,12 @@
 #pragma once
-// The fluid-node store: only fluid nodes exist. For every node n and direction q, nbr[q*N + n]
-// is the node the population q is pulled from (the node at x - c_q), or a negative code:
+// The fluid-node store: only fluid nodes exist. For every node n and direction q, nbr[q*S + n]
+// (S = stride(), size() rounded up to kStrideAlign) is the node the population q is pulled from
+// (the node at x - c_q), or a negative code:
 //   kOpen        : x - c_q lies beyond a pressure face; the pressure scheme supplies it;
 //   -(link + 1)  : x - c_q is solid (an object or a wall); links[link] describes it.
 // Nodes are ordered bulk first, then the z-min pressure layer, then the z-max layer, so that the
-// sweep dispatches the pressure scheme once per range, not once per cell.
+// sweep dispatches the pressure scheme once per range, not once per cell. Links are stored in node
+// order; link_begin()[n] .. link_begin()[n + 1] are node n's.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -37,6 +39,9 @@ struct Link {
 class Topology {
  public:
   static constexpr int32_t kOpen = std::numeric_limits<int32_t>::min();
+  // The per-direction arrays (nbr here, the populations in the solver) start every direction at
+  // a multiple of this many nodes, so that a 64-byte block of nodes never straddles two rows.
+  static constexpr std::size_t kStrideAlign = 16;
 
   explicit Topology(const DomainSpec& spec);
 
@@ -45,6 +50,7 @@ class Topology {
   int nz() const { return nz_; }
   std::size_t cells() const { return std::size_t(nx_) * ny_ * nz_; }
   std::size_t size() const { return coords_.size(); }  // fluid nodes
+  std::size_t stride() const { return stride_; }        // row length of nbr (and of the populations)
   std::size_t bulk_end() const { return bulk_end_; }
   std::size_t zmin_end() const { return zmin_end_; }   // [bulk_end, zmin_end) is the z-min layer
   int n_objects() const { return n_objects_; }         // spheres (walls come after)
@@ -53,6 +59,20 @@ class Topology {
 
   const int32_t* nbr() const { return nbr_.data(); }
   const std::vector<Link>& links() const { return links_; }
+  const int32_t* link_begin() const { return link_begin_.data(); }  // size() + 1 entries
+
+  // The pull plan of the simd sweep: nodes in groups of kGroup (group g: nodes kGroup g + l,
+  // l < kGroup; only whole groups, g < size() / kGroup). For direction q >= 1, code =
+  // group_pull()[(Q - 1) g + q - 1]:
+  //   code >= 0: lane l pulls population q of node code + l (consecutive fluid sources);
+  //   code <  0: lane l pulls slot group_pool()[kGroup (-code - 1) + l] of the population
+  //              arrays (q stride() + source); for a link lane that is the halfway bounce-back
+  //              source opp(q) stride() + n, for a kOpen lane its own slot (overwritten).
+  // Direction 0 pulls the group's own nodes. Empty when Q stride() does not fit int32_t.
+  static constexpr std::size_t kGroup = 8;
+  bool has_group_plan() const { return !group_pull_.empty() || size() < kGroup; }
+  const int32_t* group_pull() const { return group_pull_.data(); }
+  const int32_t* group_pool() const { return group_pool_.data(); }
   const std::array<int32_t, 3>& coord(std::size_t n) const { return coords_[n]; }
   // Fluid node index of cell (i,j,k), or -1 when solid.
   int32_t node_at(int i, int j, int k) const { return cell_node_[i + std::size_t(nx_) * (j + std::size_t(ny_) * k)]; }
@@ -61,11 +81,13 @@ class Topology {
  private:
   int nx_, ny_, nz_, n_objects_;
   std::array<Face, 3> faces_;
-  std::size_t bulk_end_ = 0, zmin_end_ = 0;
+  std::size_t bulk_end_ = 0, zmin_end_ = 0, stride_ = 0;
   std::vector<std::array<int32_t, 3>> coords_;
   std::vector<int32_t> cell_node_;
   std::vector<int32_t> nbr_;
   std::vector<Link> links_;
+  std::vector<int32_t> link_begin_;
+  std::vector<int32_t> group_pull_, group_pool_;
 };
 
 }  // namespace qs::lbm

@@ -20,6 +20,8 @@ struct HalfwayBounceBack {
                                    "Ladd 1994, doi:10.1017/S0022112094001771",
                                    "2 for walls midway between nodes; 1 in the location of curved walls",
                                    "staircase geometry; wall position depends on tau with BGK"};
+  // incoming() is f*_opp(q)(x): the simd sweep takes it from its pull plan (solver.cpp).
+  static constexpr bool kHalfway = true;
   template <class Real>
   QS_LBM_KERNEL static Real incoming(const Real* A, std::size_t N, const int32_t* /*nbr*/, std::size_t n, int q,
                               const Link& /*l*/) {

@@ -24,6 +24,7 @@ struct Bgk {
   QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     const Real om = Real(omega);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    QS_LBM_UNROLL
     for (int q = 0; q < d3q19::Q; ++q) {
       f[q] += om * (feq_shifted<Real>(q, drho, u, usq) - f[q]);
       if constexpr (kForce) {

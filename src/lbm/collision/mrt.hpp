@@ -156,6 +156,7 @@ struct Mrt {
     using namespace d3q19;
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     Real d[Q], src[Q];
+    QS_LBM_UNROLL
     for (int q = 0; q < Q; ++q) {
       d[q] = f[q] - feq_shifted<Real>(q, drho, u, usq);
       if constexpr (kForce) {
@@ -169,8 +170,10 @@ struct Mrt {
     if constexpr (kForce) {
       Real ms[Q];
       mrt_detail::to_moments(src, ms);
+      QS_LBM_UNROLL
       for (int k = 0; k < Q; ++k) dm[k] = (-coef<Real>(relax_, k) * mn[k] + coef<Real>(force_, k) * ms[k]);
     } else {
+      QS_LBM_UNROLL
       for (int k = 0; k < Q; ++k) dm[k] = -coef<Real>(relax_, k) * mn[k];
     }
     mrt_detail::add_from_moments(dm, f);

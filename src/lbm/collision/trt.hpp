@@ -35,6 +35,7 @@ struct Trt {
         f[0] += (Real(1) - Real(0.5) * op) * even;
       }
     }
+    QS_LBM_UNROLL
     for (int q = 1; q < Q; q += 2) {
       const int r = q + 1;  // opposite of q in ordering A
       const Real eq_q = feq_shifted<Real>(q, drho, u, usq), eq_r = feq_shifted<Real>(r, drho, u, usq);
