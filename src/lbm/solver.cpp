@@ -381,12 +381,19 @@ class Solver final : public FlowSolver {
     const bool nt = stream_stores_;
     const Coll coll = coll_;
     const std::size_t nblk = end / W;
+    constexpr std::size_t kAhead = kPrefetchBlocks * W;
 #pragma omp parallel if (nblk * W > kParallelMin)
     {
 #pragma omp for schedule(static) nowait
       for (std::size_t b = 0; b < nblk; ++b) {
         const std::size_t n0 = b * W;
-        if (b + kPrefetchBlocks < nblk) prefetch_block(A, gpull, gpool, n0 + kPrefetchBlocks * W);
+        // Software prefetch, kAhead nodes ahead: the hardware prefetcher alone leaves the pulls
+        // waiting on memory, with 19 rows read and 19 written at once. Own lines (a link's
+        // bounce-back source) here; the pulls' lines below, where this block's source plus kAhead
+        // stands for the future block's (sources move along with the nodes; exact addresses from
+        // the plan measured 1.15x slower: their loads cost more than they gain).
+        if (b + kPrefetchBlocks < nblk)
+          for (int q = 1; q < Q; ++q) __builtin_prefetch(A + std::size_t(q) * S + n0 + kAhead);
         alignas(64) Real fb[Q][W];
         for (std::size_t l = 0; l < W; ++l) fb[0][l] = A[n0 + l];
         for (std::size_t h = 0; h < W / G; ++h) {
@@ -396,9 +403,12 @@ class Solver final : public FlowSolver {
             Real* dst = &fb[q][G * h];
             if (code >= 0) {
               const Real* src = A + std::size_t(q) * S + std::size_t(code);
+              prefetch_run(src + kAhead);
               for (std::size_t l = 0; l < G; ++l) dst[l] = src[l];
             } else {
-              gather8(dst, A, gpool + G * std::size_t(-code - 1));
+              const int32_t* ix = gpool + G * std::size_t(-code - 1);
+              prefetch_run(A + ix[0] + kAhead);
+              gather8(dst, A, ix);
             }
           }
         }
@@ -431,28 +441,11 @@ class Solver final : public FlowSolver {
     if (nblk * W < end) sweep<kForce, -1>(nblk * W, end);
   }
 
-  // Software prefetch of the lines a block will pull, and of its own lines (a link's
-  // bounce-back source), kPrefetchBlocks blocks ahead: the hardware prefetcher alone leaves the
-  // pulls waiting on memory with 19 rows read and 19 written at once (measured on the bench:
-  // 1.5x from the pulls' prefetch, 1.2x more from the own lines'; 8 to 32 blocks ahead the same).
-  QS_LBM_KERNEL void prefetch_block(const Real* A, const int32_t* gpull, const int32_t* gpool, std::size_t np) const {
-    constexpr std::size_t G = Topology::kGroup;
-    for (std::size_t h = 0; h < W / G; ++h) {
-      const int32_t* gp = gpull + (np / G + h) * (Q - 1);
-      for (int q = 1; q < Q; ++q) {
-        const int32_t code = gp[q - 1];
-        if (code >= 0) {
-          const Real* src = A + std::size_t(q) * S_ + std::size_t(code);
-          __builtin_prefetch(src);
-          __builtin_prefetch(src + G - 1);
-        } else {
-          const int32_t* ix = gpool + G * std::size_t(-code - 1);
-          __builtin_prefetch(A + ix[0]);
-          __builtin_prefetch(A + ix[G - 1]);
-        }
-      }
-    }
-    for (int q = 1; q < Q; ++q) __builtin_prefetch(A + std::size_t(q) * S_ + np);
+  // The lines of G consecutive populations from p (two lines when G Reals fill one: the run is
+  // rarely aligned).
+  QS_LBM_KERNEL static void prefetch_run(const Real* p) {
+    __builtin_prefetch(p);
+    if constexpr (Topology::kGroup * sizeof(Real) >= 64) __builtin_prefetch(p + Topology::kGroup - 1);
   }
 
   const Topology& topo_;
