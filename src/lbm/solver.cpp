@@ -267,6 +267,35 @@ class Solver final : public FlowSolver {
   }
   const SchemeChoice& schemes() const override { return schemes_; }
 
+  Traffic traffic() const override {
+    const double R = sizeof(Real), N = double(N_), nlinks = double(topo_.links().size());
+    // Nodes the simd kernel sweeps (whole blocks before the pressure layers); the rest, and all
+    // with the reference kernel, go node by node.
+    const std::size_t ns = kernel_ == Kernel::simd ? topo_.bulk_end() / W * W : 0;
+    const double fs = double(ns) / N;
+    Traffic t;
+    t.streaming_stores = ns > 0 && stream_stores_;
+    t.populations_read = Q * R;
+    t.populations_written = Q * R;
+    t.write_allocate = (t.streaming_stores ? 1 - fs : 1.0) * Q * R;
+    // simd: one code per group and direction, 8 slots per pool entry its groups use; node by
+    // node: nbr, all 19 directions.
+    double pool = 0;
+    const int32_t* gp = topo_.group_pull();
+    for (std::size_t g = 0; g < ns / Topology::kGroup; ++g)
+      for (int q = 1; q < Q; ++q) pool += gp[g * (Q - 1) + std::size_t(q - 1)] < 0 ? 1 : 0;
+    t.index = (fs * (Q - 1) * 4.0 / Topology::kGroup + pool * Topology::kGroup * 4.0 / N) + (1 - fs) * Q * 4.0;
+    // Links: read by the node-by-node kernel always, by the simd kernel unless the plan holds
+    // them (halfway bounce-back).
+    std::size_t simd_links = std::size_t(topo_.link_begin()[ns]);
+    const double read_links = kHalfway<Solid> ? nlinks - double(simd_links) : nlinks;
+    t.links = read_links * double(sizeof(Link)) / N;
+    // The mask: read with a body force, by the simd kernel only where it is not 1 everywhere.
+    const bool force = F_[0] != 0 || F_[1] != 0 || F_[2] != 0;
+    t.mask = force ? (mask_all_ ? 1 - fs : 1.0) * R : 0;
+    return t;
+  }
+
  private:
   // Above this many bytes per lattice the simd kernel writes with streaming stores (see the
   // constructor); about the last-level cache of the machines this was measured on.

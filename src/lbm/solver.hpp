@@ -42,6 +42,16 @@ struct Moments {
   std::array<double, 3> velocity_sum{};  // sum of u over fluid nodes
 };
 
+// Memory traffic of one sweep, bytes per fluid-node update, as the running kernel moves it: every
+// population read once and written once (the pulls' reuse of a neighbour's line assumed to hit
+// in cache), the read of a line an ordinary store allocates (none with streaming stores), the
+// index bytes (pull plan or nbr), the links the kernel reads and the body-force mask.
+struct Traffic {
+  double populations_read = 0, populations_written = 0, write_allocate = 0, index = 0, links = 0, mask = 0;
+  bool streaming_stores = false;
+  double total() const { return populations_read + populations_written + write_allocate + index + links + mask; }
+};
+
 class FlowSolver {
  public:
   virtual ~FlowSolver() = default;
@@ -70,6 +80,7 @@ class FlowSolver {
   virtual Health health() const = 0;
   virtual const Topology& topology() const = 0;
   virtual std::size_t memory_bytes() const = 0;
+  virtual Traffic traffic() const = 0;
   virtual const SchemeChoice& schemes() const = 0;
 };
 
