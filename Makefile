@@ -5,8 +5,10 @@ JOBS    ?= $(shell nproc)
 HISTORY ?= reports/history.sqlite
 BIN     := $(BUILD)/bin/quicksand
 SCHEMES ?= default
+# Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
+CMAKE_ARGS ?=
 
-.PHONY: all deps build test run paper validate validate-quick references bench report tradeoff ensemble column-height clean
+.PHONY: all deps build test test-sanitize fuzz run paper validate validate-quick references bench report tradeoff ensemble column-height clean
 
 all: build
 
@@ -14,7 +16,7 @@ deps:
 	@scripts/install-deps.sh core
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
@@ -26,6 +28,27 @@ test: build
 	$(PY) -m pytest -q reports/tests
 	PYTHONPATH=$(BUILD)/python QS_BUILD=$(BUILD) $(PY) -m pytest -q python/tests
 	$(MAKE) --no-print-directory validate-quick
+
+# The unit and integration tests under AddressSanitizer and UndefinedBehaviorSanitizer (its own
+# build folder; -O1 keeps the LBM tests affordable, any report fails the test that hit it).
+SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+test-sanitize: deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQS_PYTHON=OFF \
+	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer (Debian's clang) over the scene reader, the --set parser and the spheres CSV reader,
+# FUZZ_SECONDS long, seeded from tests/fuzz/corpus; what it finds stays in build-fuzz/corpus, a
+# crash in build-fuzz/crash-* (copy it to tests/fuzz/crashes/ with the fix: ctest replays it).
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DQS_PYTHON=OFF \
+	  -DQS_FUZZ=ON "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+	cmake --build build-fuzz --target fuzz_inputs -j $(JOBS)
+	mkdir -p build-fuzz/corpus
+	cd build-fuzz && bin/fuzz_inputs -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	  -print_final_stats=1 corpus $(CURDIR)/tests/fuzz/corpus
 
 # The main job: the paper's scene at a resolution that runs in minutes on 2 cores.
 run: build

@@ -3,9 +3,7 @@
 add_library(qs_app STATIC deposition.cpp run_flow.cpp run_packing.cpp run_quick.cpp run_scene.cpp guards.cpp
   tables.cpp version.cpp)
 target_link_libraries(qs_app PUBLIC qs_scene qs_io qs_lbm qs_geometry qs_dem qs_coupling OpenMP::OpenMP_CXX
-  PRIVATE qs_warnings qs_opt)
-# Read by version.cpp alone (qs::app::version()).
-target_compile_definitions(qs_app PRIVATE QS_VERSION="${PROJECT_VERSION}")
+  PRIVATE qs_warnings qs_opt qs_build_info)  # qs_build_info: the generated header version.cpp reads
 
 add_executable(quicksand main.cpp)
 target_link_libraries(quicksand PRIVATE qs_app CLI11::CLI11 qs_warnings qs_opt)

@@ -58,7 +58,11 @@ RunOutput run_scene(const scene::Reader& scene, RunOptions opt);
 std::vector<lbm::SchemeInfo> all_schemes();
 void print_schemes();
 
-// The version string ("0.1.0"): the one place that knows where it comes from.
+// The version string ("0.1.0"), the commit it was built from (git describe, "unknown" outside a
+// checkout), and both with the build type, native tuning, OpenMP threads and precisions, as
+// `quicksand --version` prints them. From the generated build-info header, read in version.cpp alone.
 std::string version();
+std::string commit();
+std::string build_info();
 
 }  // namespace qs::app

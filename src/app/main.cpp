@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"quicksand: DEM-LBM prediction of the quick condition (boiling onset) in sands"};
-  app.set_version_flag("--version", "quicksand " + qs::app::version());
+  app.set_version_flag("--version", "quicksand " + qs::app::build_info());
   app.require_subcommand(1);
 
   std::string scene_path, out_dir;

@@ -17,6 +17,7 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
   j["kind"] = kind;
   j["name"] = name;
   j["version"] = version();
+  j["commit"] = commit();
   j["scene"] = opt.scene_path;
   return j;
 }

@@ -81,6 +81,7 @@ RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   j["kind"] = "packing";
   j["name"] = sc.name;
   j["version"] = version();
+  j["commit"] = commit();
   j["scene"] = scene.source();
   j["converged"] = stages.back().relax.converged;
   j["porosity"] = pm.porosity;
