@@ -9,6 +9,7 @@
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "coupling/quick_condition.hpp"
+#include "dem/packing.hpp"
 #include "io/json_out.hpp"
 #include "io/spheres_csv.hpp"
 #include "lbm/schemes.hpp"
@@ -44,6 +45,15 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
         reader.fail("box.lx", fmt::format("the box is narrower than grain {} (d = {:g} m)", k, r.d));
       grains.add(Vec3(r.x, r.y, std::max(r.z, r.d / 2)), r.d, sc.grains.density);
     }
+    // A packing at rest overlaps by its contact force over k_n, far below this for any stiffness
+    // that keeps the grains quasi-rigid; deeper overlaps store enough energy to launch grains.
+    constexpr double kMaxFileOverlap = 0.01;  // of the smaller diameter
+    if (const auto o = dem::deepest_overlap(grains, {sc.box.lx, sc.box.ly}); o && o->fraction > kMaxFileOverlap)
+      reader.fail("grains.file",
+                  fmt::format("{}: grains {} and {} (rows {} and {}) overlap by {:.3g} % of the smaller diameter "
+                              "({:.3g} m; at most {:g} % is a packing at rest): check the file's units (metres) and columns x,y,z,d",
+                              sc.grains_file->string(), o->i, o->j, o->i + 2, o->j + 2, 100 * o->fraction, o->depth,
+                              100 * kMaxFileOverlap));
     progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, rows.size(), sc.grains_file->string());
   } else {
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,

@@ -73,4 +73,22 @@ PackingMetrics measure_packing(const Simulation& sim) {
   return m;
 }
 
+std::optional<Overlap> deepest_overlap(const Grains& g, const Box& box) {
+  std::optional<Overlap> worst;
+  const std::size_t n = g.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      Vec3 r = g.x[j] - g.x[i];
+      r[0] -= box.lx * std::round(r[0] / box.lx);  // nearest periodic image
+      r[1] -= box.ly * std::round(r[1] / box.ly);
+      const double reach = 0.5 * (g.d[i] + g.d[j]);
+      const double r2 = r.squaredNorm();
+      if (r2 >= reach * reach) continue;
+      const double depth = reach - std::sqrt(r2);
+      const double fraction = depth / std::min(g.d[i], g.d[j]);
+      if (!worst || fraction > worst->fraction) worst = Overlap{i, j, depth, fraction};
+    }
+  return worst;
+}
+
 }  // namespace qs::dem

@@ -2,6 +2,7 @@
 // Measures of a deposited packing: bulk porosity in a band away from the floor and the free
 // surface, coordination.
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "dem/simulation.hpp"
@@ -24,5 +25,15 @@ struct PackingMetrics {
 };
 
 PackingMetrics measure_packing(const Simulation& sim);
+
+// The deepest overlap between two grains (periodic in x and y), as a fraction of the smaller
+// diameter: (d_i + d_j)/2 - distance over min(d_i, d_j). None when no two grains overlap.
+// All pairs (N^2 / 2): for checking input files, not for a time loop.
+struct Overlap {
+  std::size_t i = 0, j = 0;
+  double depth = 0.0;     // m
+  double fraction = 0.0;  // depth / min(d_i, d_j)
+};
+std::optional<Overlap> deepest_overlap(const Grains& g, const Box& box);
 
 }  // namespace qs::dem

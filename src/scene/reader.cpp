@@ -1,5 +1,7 @@
 #include "scene/reader.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fmt/format.h>
 #include <functional>
@@ -74,6 +76,10 @@ void Reader::apply_override(const std::string& assignment) {
   std::string part;
   std::vector<std::string> parts;
   while (std::getline(ss, part, '.')) parts.push_back(part);
+  // An empty key or an empty part ("a..b", ".a", "a.") names nothing (found by the fuzzer).
+  if (parts.empty() || key.back() == '.' ||
+      std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
+    throw InputError(fmt::format("--set '{}': expected key=value with a dotted key, e.g. lattice.tau=0.8", assignment));
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     auto* sub = t->get(parts[i]);
     if (!sub) {
@@ -114,6 +120,7 @@ std::optional<double> Reader::optional_number(std::string_view key, std::string_
   std::optional<double> v;
   if (auto d = n->value<double>()) v = *d;  // integers convert too
   if (!v || n->is_boolean()) fail(key, fmt::format("expected a number{}", unit_suffix(unit)));
+  if (!std::isfinite(*v)) fail(key, fmt::format("must be a finite number{}, {}", unit_suffix(unit), r.describe()));
   if (!r.contains(*v)) fail(key, fmt::format("{:g}{} must be {}", *v, unit_suffix(unit), r.describe()));
   return v;
 }
@@ -195,6 +202,7 @@ std::vector<double> Reader::numbers(std::string_view key, std::string_view unit,
   for (const auto& e : *a) {
     auto v = e.value<double>();
     if (!v || e.is_boolean()) fail(key, "expected an array of numbers");
+    if (!std::isfinite(*v)) fail(key, fmt::format("every element must be a finite number{}", unit_suffix(unit)));
     if (!r.contains(*v)) fail(key, fmt::format("element {:g}{} must be {}", *v, unit_suffix(unit), r.describe()));
     out.push_back(*v);
   }

@@ -8,3 +8,7 @@ add_test(NAME quick_condition_homogeneous
                  --case "^quick_condition_fcc30$" --out ${CMAKE_CURRENT_BINARY_DIR}/quick_condition_fcc30)
 set_tests_properties(quick_condition_homogeneous PROPERTIES TIMEOUT 600)
 add_subdirectory(stability)
+# Issue 17: the DEM and the LBM forces give the same bits with 1 and 2 threads.
+add_test(NAME determinism_threads COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_threads.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+set_tests_properties(determinism_threads PROPERTIES TIMEOUT 900)
