@@ -71,19 +71,43 @@ inline void stream_fence() {
 #endif
 }
 
-// dst[l] = base[ix[l]], l < 8. (The AVX-512 gather and 8 scalar loads measured the same on the
-// bench, Zen 4/5 class; the intrinsic keeps it one instruction where there is one.)
+// One pair of the pull plan (topology.hpp): the 8 populations of direction q for a group of 8
+// nodes, from row Aq (= A + q S) at one or two runs of consecutive sources or through 8 indices,
+// link lanes from `own` (population opp(q) of the group's own nodes: halfway bounce-back).
+// AVX-512: masked loads, so a lane outside a mask is not read; else lane by lane.
 template <class Real>
-QS_LBM_KERNEL void gather8(Real* dst, const Real* base, const int32_t* ix) {
-#if defined(__AVX512F__)
-  const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ix));
-  // The masked forms: GCC 12's unmasked ones warn of an uninitialized source.
-  if constexpr (std::is_same_v<Real, double>)
-    _mm512_storeu_pd(dst, _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, i, base, 8));
-  else
-    _mm256_storeu_ps(dst, _mm256_mmask_i32gather_ps(_mm256_setzero_ps(), 0xFF, i, base, 4));
+QS_LBM_KERNEL void pull8(Real* dst, const Real* Aq, const Real* own, int32_t code, uint32_t aux, const int32_t* pool) {
+  const unsigned links = aux & 0xFFu, run2 = (aux >> 8) & 0xFFu;
+  const int32_t d = int32_t(int16_t(uint16_t(aux >> 16)));
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  if constexpr (std::is_same_v<Real, double>) {
+    __m512d v;
+    if (code >= 0) {
+      v = _mm512_loadu_pd(Aq + code);
+      v = _mm512_mask_loadu_pd(v, __mmask8(run2), Aq + code + d);
+    } else {
+      // The masked gather: GCC 12's unmasked one warns of an uninitialized source.
+      const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pool));
+      v = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, i, Aq, 8);
+    }
+    _mm512_storeu_pd(dst, _mm512_mask_loadu_pd(v, __mmask8(links), own));
+  } else {
+    __m256 v;
+    if (code >= 0) {
+      v = _mm256_loadu_ps(Aq + code);
+      v = _mm256_mask_loadu_ps(v, __mmask8(run2), Aq + code + d);
+    } else {
+      const __m256i i = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pool));
+      v = _mm256_mmask_i32gather_ps(_mm256_setzero_ps(), 0xFF, i, Aq, 4);
+    }
+    _mm256_storeu_ps(dst, _mm256_mask_loadu_ps(v, __mmask8(links), own));
+  }
 #else
-  for (int l = 0; l < 8; ++l) dst[l] = base[ix[l]];
+  for (int l = 0; l < 8; ++l) {
+    if (links >> l & 1u) dst[l] = own[l];
+    else if (code < 0) dst[l] = Aq[pool[l]];
+    else dst[l] = Aq[code + ((run2 >> l & 1u) ? d : 0) + l];
+  }
 #endif
 }
 
@@ -119,13 +143,13 @@ class Solver final : public FlowSolver {
  public:
   Solver(const Topology& t, const SchemeChoice& s, const CollisionParams& p)
       : topo_(t), schemes_(s), coll_(p), kernel_(kernel_from(s.kernel)), N_(t.size()), S_(t.stride()),
-        a_(std::size_t(Q) * S_, Real(0)), b_(std::size_t(Q) * S_, Real(0)), mask_(N_, Real(1)) {
+        a_(std::size_t(Q) * S_ + Topology::kGroup, Real(0)), b_(std::size_t(Q) * S_ + Topology::kGroup, Real(0)),
+        mask_(N_, Real(1)) {
     // Streaming stores pay off once a lattice no longer fits the last-level cache: below that the
     // next sweep would find B in cache, and a streamed line must come back from memory.
     const char* e = std::getenv("QS_LBM_STREAM_STORES");
     const std::size_t bytes = a_.size() * sizeof(Real);
     stream_stores_ = e && *e ? std::atoi(e) != 0 : bytes > kStreamStoreMin;
-    if (!t.has_group_plan()) kernel_ = Kernel::reference;  // a lattice beyond int32_t slots
     schemes_.kernel = kernel_ == Kernel::simd ? "simd" : "reference";  // what runs, for the record
     initialize(1.0, 1.0, {0, 0, 0});
   }
@@ -278,13 +302,13 @@ class Solver final : public FlowSolver {
     t.populations_read = Q * R;
     t.populations_written = Q * R;
     t.write_allocate = (t.streaming_stores ? 1 - fs : 1.0) * Q * R;
-    // simd: one code per group and direction, 8 slots per pool entry its groups use; node by
+    // simd: two words per group and direction, 8 slots per pool entry its groups use; node by
     // node: nbr, all 19 directions.
     double pool = 0;
-    const int32_t* gp = topo_.group_pull();
+    const int32_t* gp = topo_.group_plan();
     for (std::size_t g = 0; g < ns / Topology::kGroup; ++g)
-      for (int q = 1; q < Q; ++q) pool += gp[g * (Q - 1) + std::size_t(q - 1)] < 0 ? 1 : 0;
-    t.index = (fs * (Q - 1) * 4.0 / Topology::kGroup + pool * Topology::kGroup * 4.0 / N) + (1 - fs) * Q * 4.0;
+      for (int q = 1; q < Q; ++q) pool += gp[2 * (g * (Q - 1) + std::size_t(q - 1))] < 0 ? 1 : 0;
+    t.index = (fs * (Q - 1) * 8.0 / Topology::kGroup + pool * Topology::kGroup * 4.0 / N) + (1 - fs) * Q * 4.0;
     // Links: read by the node-by-node kernel always, by the simd kernel unless the plan holds
     // them (halfway bounce-back).
     std::size_t simd_links = std::size_t(topo_.link_begin()[ns]);
@@ -402,7 +426,7 @@ class Solver final : public FlowSolver {
     const int32_t* nb = topo_.nbr();
     const Link* links = topo_.links().data();
     const int32_t* lb = topo_.link_begin();
-    const int32_t* gpull = topo_.group_pull();
+    const int32_t* plan = topo_.group_plan();
     const int32_t* gpool = topo_.group_pool();
     const std::size_t S = S_;
     const Real* mask = mask_.data();
@@ -426,19 +450,14 @@ class Solver final : public FlowSolver {
         alignas(64) Real fb[Q][W];
         for (std::size_t l = 0; l < W; ++l) fb[0][l] = A[n0 + l];
         for (std::size_t h = 0; h < W / G; ++h) {
-          const int32_t* gp = gpull + (n0 / G + h) * (Q - 1);
+          const int32_t* gp = plan + 2 * (n0 / G + h) * (Q - 1);
           for (int q = 1; q < Q; ++q) {
-            const int32_t code = gp[q - 1];
-            Real* dst = &fb[q][G * h];
-            if (code >= 0) {
-              const Real* src = A + std::size_t(q) * S + std::size_t(code);
-              prefetch_run(src + kAhead);
-              for (std::size_t l = 0; l < G; ++l) dst[l] = src[l];
-            } else {
-              const int32_t* ix = gpool + G * std::size_t(-code - 1);
-              prefetch_run(A + ix[0] + kAhead);
-              gather8(dst, A, ix);
-            }
+            const int32_t code = gp[2 * (q - 1)];
+            const uint32_t aux = uint32_t(gp[2 * (q - 1) + 1]);
+            const Real* Aq = A + std::size_t(q) * S;
+            const int32_t* ix = gpool + G * std::size_t(code >= 0 ? 0 : -code - 1);
+            prefetch_run(Aq + (code >= 0 ? code : ix[0]) + kAhead);
+            pull8(&fb[q][G * h], Aq, A + std::size_t(opp[q]) * S + n0 + G * h, code, aux, ix);
           }
         }
         if constexpr (kPatch) {

@@ -87,40 +87,50 @@ Topology::Topology(const DomainSpec& s)
     for (std::size_t n = N; n < S; ++n) nbr_[std::size_t(q) * S + n] = int32_t(n);
 
   // The simd sweep's pull plan (topology.hpp). Consecutive nodes mostly pull from consecutive
-  // nodes (a run along x pulls from the neighbouring run): on the bench packing 48 % of the
-  // (group of 8, direction) pairs are such a run without a link and need one index instead of 8.
-  // The others get 8 absolute slots each; a link lane's is the halfway bounce-back source.
+  // nodes (a run along x pulls from the neighbouring run): on the bench packing, with link lanes
+  // free, 70 % of the (group of 8, direction) pairs are one run and 24 % two; 8 bytes describe
+  // such a pair where 8 indices took 32, and the rest (two runs too far apart for int16, three
+  // or more runs) keep the 8 indices.
   const std::size_t G = kGroup, ng = N / G;
-  if (std::size_t(Q) * S > std::size_t(std::numeric_limits<int32_t>::max())) return;  // no plan
-  group_pull_.assign(ng * (Q - 1), 0);
+  group_plan_.assign(2 * ng * (Q - 1), 0);
   for (std::size_t g = 0; g < ng; ++g)
     for (int q = 1; q < Q; ++q) {
       const int32_t* nq = &nbr_[std::size_t(q) * S + G * g];
-      bool contiguous = nq[0] >= 0;
-      for (std::size_t l = 1; l < G && contiguous; ++l) contiguous = nq[l] == nq[0] + int32_t(l);
+      uint32_t links = 0, run2 = 0;
+      int64_t base[2] = {0, 0};
+      int runs = 0;
+      for (std::size_t l = 0; l < G; ++l) {
+        if (nq[l] < 0) {
+          links |= 1u << l;
+          continue;
+        }
+        const int64_t b = int64_t(nq[l]) - int64_t(l);
+        if (runs == 0 || b != base[runs - 1]) {
+          if (runs < 2) base[runs] = b;
+          ++runs;
+        }
+        if (runs == 2) run2 |= ~0u << l;  // this lane and all after it (a later link is masked anyway)
+      }
+      if (runs == 0) base[0] = int64_t(G * g);  // no lane has a source
+      const int64_t d = base[1] - base[0];
       int32_t code;
-      if (contiguous) {
-        code = nq[0];
+      uint32_t aux = links;
+      if (base[0] >= 0 && (runs <= 1 || (runs == 2 && d >= -32768 && d <= 32767))) {
+        code = int32_t(base[0]);
+        if (runs == 2) aux |= ((run2 & 0xFFu) << 8) | (uint32_t(uint16_t(int16_t(d))) << 16);
       } else {
         code = -int32_t(group_pool_.size() / G) - 1;
-        for (std::size_t l = 0; l < G; ++l) {
-          const std::size_t n = G * g + l;
-          const int32_t src = nq[l];
-          std::size_t slot;
-          if (src >= 0) slot = std::size_t(q) * S + std::size_t(src);
-          else if (src == kOpen) slot = std::size_t(q) * S + n;  // no source: any valid slot
-          else slot = std::size_t(opp[q]) * S + n;               // halfway bounce-back
-          group_pool_.push_back(int32_t(slot));
-        }
+        for (std::size_t l = 0; l < G; ++l) group_pool_.push_back(nq[l] >= 0 ? nq[l] : int32_t(G * g + l));
       }
-      group_pull_[g * (Q - 1) + std::size_t(q - 1)] = code;
+      group_plan_[2 * (g * (Q - 1) + std::size_t(q - 1))] = code;
+      group_plan_[2 * (g * (Q - 1) + std::size_t(q - 1)) + 1] = int32_t(aux);
     }
 }
 
 std::size_t Topology::memory_bytes() const {
   return nbr_.size() * sizeof(int32_t) + links_.size() * sizeof(Link) + coords_.size() * sizeof(coords_[0]) +
          cell_node_.size() * sizeof(int32_t) + link_begin_.size() * sizeof(int32_t) +
-         (group_pull_.size() + group_pool_.size()) * sizeof(int32_t);
+         (group_plan_.size() + group_pool_.size()) * sizeof(int32_t);
 }
 
 }  // namespace qs::lbm

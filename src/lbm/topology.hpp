@@ -62,16 +62,20 @@ class Topology {
   const int32_t* link_begin() const { return link_begin_.data(); }  // size() + 1 entries
 
   // The pull plan of the simd sweep: nodes in groups of kGroup (group g: nodes kGroup g + l,
-  // l < kGroup; only whole groups, g < size() / kGroup). For direction q >= 1, code =
-  // group_pull()[(Q - 1) g + q - 1]:
-  //   code >= 0: lane l pulls population q of node code + l (consecutive fluid sources);
-  //   code <  0: lane l pulls slot group_pool()[kGroup (-code - 1) + l] of the population
-  //              arrays (q stride() + source); for a link lane that is the halfway bounce-back
-  //              source opp(q) stride() + n, for a kOpen lane its own slot (overwritten).
-  // Direction 0 pulls the group's own nodes. Empty when Q stride() does not fit int32_t.
+  // l < kGroup; only whole groups, g < size() / kGroup). For direction q >= 1 the pair
+  // p = (Q - 1) g + q - 1 has two words, code = group_plan()[2 p] and aux = group_plan()[2 p + 1]:
+  //   aux bits 0-7  : link lanes (x - c_q solid, or beyond a pressure face): their population is
+  //                   the halfway bounce-back source, population opp(q) of the node itself;
+  //   aux bits 8-15 : lanes of a second run (below);
+  //   aux bits 16-31: the second run's offset d (int16);
+  //   code >= 0     : lane l pulls population q of node code + l, or of code + d + l in a
+  //                   second-run lane (the sources are one or two runs of consecutive nodes);
+  //   code <  0     : lane l pulls population q of node group_pool()[kGroup (-code - 1) + l].
+  // Lanes that are links pull from some node in [-kGroup, size() + kGroup) and are overwritten:
+  // the population arrays need kGroup slots of slack on both sides of a row.
+  // Direction 0 pulls the group's own nodes.
   static constexpr std::size_t kGroup = 8;
-  bool has_group_plan() const { return !group_pull_.empty() || size() < kGroup; }
-  const int32_t* group_pull() const { return group_pull_.data(); }
+  const int32_t* group_plan() const { return group_plan_.data(); }
   const int32_t* group_pool() const { return group_pool_.data(); }
   const std::array<int32_t, 3>& coord(std::size_t n) const { return coords_[n]; }
   // Fluid node index of cell (i,j,k), or -1 when solid.
@@ -87,7 +91,7 @@ class Topology {
   std::vector<int32_t> nbr_;
   std::vector<Link> links_;
   std::vector<int32_t> link_begin_;
-  std::vector<int32_t> group_pull_, group_pool_;
+  std::vector<int32_t> group_plan_, group_pool_;
 };
 
 }  // namespace qs::lbm

@@ -170,6 +170,51 @@ TEST(Kernel, Choice) {
   EXPECT_NO_THROW(make_solver(t, {"bgk", "halfway_bounce_back", "zou_he", "double", "reference"}, {}));
 }
 
+// The pull plan decodes to nbr lane by lane: one run, two runs (offset within int16), indices;
+// link lanes flagged. The wide lattice makes a group straddle two z layers, whose z pulls are a
+// whole layer (60 000 nodes) apart: beyond int16, so indices.
+TEST(Kernel, PullPlanDecodesToNbr) {
+  for (int wide = 0; wide < 2; ++wide) {
+    DomainSpec d = packing(Face::pressure);
+    if (wide) {
+      d = DomainSpec{};
+      d.nx = 300;
+      d.ny = 201;
+      d.nz = 3;
+      d.solid.assign(std::size_t(d.nx) * d.ny * d.nz, -1);
+      for (std::size_t c = 0; c < d.solid.size(); c += 7) d.solid[c] = 0;
+      d.n_objects = 1;
+    }
+    const Topology t(d);
+    const std::size_t G = Topology::kGroup, S = t.stride();
+    std::size_t runs2 = 0, pooled = 0, linked = 0;
+    for (std::size_t g = 0; g < t.size() / G; ++g)
+      for (int q = 1; q < 19; ++q) {
+        const std::size_t p = g * 18 + std::size_t(q - 1);
+        const int32_t code = t.group_plan()[2 * p];
+        const uint32_t aux = uint32_t(t.group_plan()[2 * p + 1]);
+        const int32_t off = int32_t(int16_t(uint16_t(aux >> 16)));
+        runs2 += (aux >> 8 & 0xFFu) != 0;
+        pooled += code < 0;
+        for (std::size_t l = 0; l < G; ++l) {
+          const std::size_t n = G * g + l;
+          const int32_t want = t.nbr()[std::size_t(q) * S + n];
+          if (aux >> l & 1u) {
+            EXPECT_LT(want, 0) << "node " << n << " q " << q;
+            ++linked;
+            continue;
+          }
+          const int64_t got = code >= 0 ? int64_t(code) + int64_t(l) + ((aux >> (8 + l) & 1u) ? off : 0)
+                                        : int64_t(t.group_pool()[G * std::size_t(-code - 1) + l]);
+          ASSERT_EQ(got, want) << "node " << n << " q " << q << " code " << code << " aux " << aux;
+        }
+      }
+    EXPECT_GT(runs2, 0u);
+    EXPECT_GT(pooled, 0u);
+    EXPECT_GT(linked, 0u);
+  }
+}
+
 // A lattice with fewer nodes than one block runs on the reference path alone.
 TEST(Kernel, TinyLattice) {
   DomainSpec d;
