@@ -145,8 +145,9 @@ class Solver final : public FlowSolver {
       : topo_(t), schemes_(s), coll_(p), kernel_(kernel_from(s.kernel)), N_(t.size()), S_(t.stride()),
         a_(std::size_t(Q) * S_ + Topology::kGroup, Real(0)), b_(std::size_t(Q) * S_ + Topology::kGroup, Real(0)),
         mask_(N_, Real(1)) {
-    // Streaming stores pay off once a lattice no longer fits the last-level cache: below that the
-    // next sweep would find B in cache, and a streamed line must come back from memory.
+    // Streaming stores pay off once the lattices no longer stay in cache: below that the next
+    // sweep would find B there, and a streamed line must come back from memory. The environment
+    // variable QS_LBM_STREAM_STORES=0/1 overrides the choice (tests, measurements).
     const char* e = std::getenv("QS_LBM_STREAM_STORES");
     const std::size_t bytes = a_.size() * sizeof(Real);
     stream_stores_ = e && *e ? std::atoi(e) != 0 : bytes > kStreamStoreMin;
@@ -322,8 +323,10 @@ class Solver final : public FlowSolver {
 
  private:
   // Above this many bytes per lattice the simd kernel writes with streaming stores (see the
-  // constructor); about the last-level cache of the machines this was measured on.
-  static constexpr std::size_t kStreamStoreMin = std::size_t(32) << 20;
+  // constructor). Measured on the 2-core bench machine (1 MB L2), bench-like packings, one
+  // thread: 1.2-1.55x faster with them from 8 MB (48^3) to 67 MB (96^3), no clear difference
+  // at 1-2.4 MB (24^3, 32^3).
+  static constexpr std::size_t kStreamStoreMin = std::size_t(4) << 20;
   static constexpr std::size_t kPrefetchBlocks = 16;
 
   // The populations the next streaming reads (post-collision); bounce-back reads them too.
