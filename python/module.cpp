@@ -175,4 +175,6 @@ PYBIND11_MODULE(_quicksand, m) {
         "Run a scene (a path or a dict) into the folder out; returns (result, tables).");
   m.def("schemes", &schemes, "The registered collision operators, solid and pressure boundaries.");
   m.def("version", &qs::app::version, "quicksand's version.");
+  m.def("commit", &qs::app::commit, "The commit it was built from (git describe).");
+  m.def("build_info", &qs::app::build_info, "What `quicksand --version` prints after the program's name.");
 }

@@ -21,7 +21,8 @@ from pathlib import Path
 from . import _quicksand
 from ._quicksand import DivergenceError, InputError
 
-__all__ = ["run", "Result", "schemes", "version", "InputError", "DivergenceError", "__version__"]
+__all__ = ["run", "Result", "schemes", "version", "commit", "build_info", "InputError", "DivergenceError",
+           "__version__"]
 
 InputError.__module__ = __name__
 DivergenceError.__module__ = __name__
@@ -34,6 +35,16 @@ __version__: str = _quicksand.version()
 def version() -> str:
     """quicksand's version, as `quicksand --version` prints it (without the program name)."""
     return __version__
+
+
+def commit() -> str:
+    """The commit the module was built from (git describe; result.json's "commit")."""
+    return _quicksand.commit()
+
+
+def build_info() -> str:
+    """Version, commit, build type, native tuning, OpenMP threads: `quicksand --version`'s text."""
+    return _quicksand.build_info()
 
 
 def schemes() -> list[dict]:

@@ -41,8 +41,9 @@ sys.path.insert(0, str(BUILD / "python"))  # the module of the same build as the
 
 import quicksand  # noqa: E402
 
-# Fields that measure the run, not its result.
-TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups"}
+# Fields that measure the run, not its result, and the build's commit (test_version_matches_cli
+# checks that the module and the command line come from the same one).
+TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups", "commit"}
 
 
 def scene_path(rel: str) -> str:
@@ -239,3 +240,6 @@ def test_version_matches_cli():
     out = subprocess.run([str(CLI), "--version"], check=True, capture_output=True, text=True).stdout
     assert out.split()[:2] == ["quicksand", quicksand.__version__]
     assert quicksand.version() == quicksand.__version__
+    assert f"commit {quicksand.commit()}\n" in out, (
+        f"the module ({quicksand.commit()}) and {CLI} are not from the same build: rebuild both")
+    assert out == f"quicksand {quicksand.build_info()}\n"
