@@ -413,8 +413,9 @@ class Solver final : public FlowSolver {
 
   // The simd kernel, on [0, end) (no pressure face node) in blocks of W nodes (one cache line per
   // direction). Per block: (1) pull every population along the topology's plan (topology.hpp):
-  // one contiguous load per direction and group of 8 nodes, or a gather; halfway bounce-back is
-  // part of the plan; (2) a scheme other than halfway bounce-back overwrites the block's links,
+  // per direction and group of 8 nodes one or two contiguous loads, or a gather, and halfway
+  // bounce-back as a masked load of the nodes' own opposite population (pull8); no branch per
+  // population; (2) a scheme other than halfway bounce-back overwrites the block's links,
   // a scalar loop over them only; (3) moments and collision, vectorized across the W nodes (one
   // node per lane, the same operations in the same order as the reference kernel, so the same
   // bits but for FMA contraction); (4) streaming (or plain) stores of the block.
