@@ -72,6 +72,26 @@ double FixedBed::lattice_porosity(double z0, double z1) const {
   return all > 0 ? fluid / all : 1.0;
 }
 
+double FixedBed::set_gradient(double gradient) {
+  const double g_lu = units_.force_density_to_lu(gradient);
+  // Warm start: Stokes flow is linear in the drive, so the last solution scaled is nearly steady.
+  if (last_gradient_ != 0 && gradient != 0) solver_->scale_deviation(gradient / last_gradient_);
+  last_gradient_ = gradient;
+  gradient_lu_ = g_lu;
+  solver_->set_body_force({0, 0, g_lu});
+  return g_lu;
+}
+
+std::vector<std::array<double, 3>> FixedBed::grain_forces_lu() const {
+  auto f = solver_->object_forces(centres_lu_);
+  std::vector<std::array<double, 3>> out(spec_.spheres.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = f[i].force;
+    out[i][2] += gradient_lu_ * volume_lu_[i];
+  }
+  return out;
+}
+
 FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   Stopwatch sw;
   const auto& g = spec_.grid;
@@ -80,10 +100,7 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   s.gradient_lu = units_.force_density_to_lu(gradient);
   s.sample_length = (spec_.slab_hi - spec_.slab_lo) * g.dx;
   s.pressure_drop = gradient * s.sample_length;
-  // Warm start: Stokes flow is linear in the drive, so the last solution scaled is nearly steady.
-  if (last_gradient_ != 0 && gradient != 0) solver_->scale_deviation(gradient / last_gradient_);
-  last_gradient_ = gradient;
-  solver_->set_body_force({0, 0, s.gradient_lu});
+  set_gradient(gradient);
   const long start = solver_->steps_done();
   auto rep = lbm::run_to_steady(*solver_, spec_.steady, [&](long step, double res, const lbm::Health& h) {
     progress.tick("    lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);

@@ -69,6 +69,14 @@ class FixedBed {
   // Solves from the current state (a warm start when called again) at gradient G (Pa/m).
   FixedBedSolution solve(double gradient, Progress& progress);
   double grain_volume_lattice(std::size_t i) const { return volume_lu_[i] * std::pow(spec_.grid.dx, 3); }
+  double grain_cells(std::size_t i) const { return volume_lu_[i]; }  // solid cells of sphere i
+  // solve() in two parts, for a caller that steps the solver itself (the convergence study,
+  // tests/unit/coupling/steady_study.cpp): set_gradient warm-starts from the state held and sets
+  // the drive (returns G in lattice units); grain_forces_lu is the per-grain force of solve(),
+  // momentum exchange + G V_i e_z, in lattice units.
+  double set_gradient(double gradient);
+  std::vector<std::array<double, 3>> grain_forces_lu() const;
+  lbm::FlowSolver& solver() { return *solver_; }
   std::size_t memory_bytes() const { return solver_->memory_bytes(); }
 
  private:
@@ -80,6 +88,7 @@ class FixedBed {
   std::vector<std::array<double, 3>> centres_lu_;
   std::vector<double> volume_lu_;  // solid cells per sphere
   double last_gradient_ = 0;       // Pa/m of the state the solver holds
+  double gradient_lu_ = 0;         // its force density, lattice units
 };
 
 }  // namespace qs::coupling

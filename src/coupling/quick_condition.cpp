@@ -49,6 +49,26 @@ BulkBand bulk_band(const std::vector<Vec3>& positions, const std::vector<double>
   return b;
 }
 
+BedLattice bed_lattice(double lx, double ly, double d_min, double grain_top, double nodes_per_d_min, int buffer_nodes) {
+  BedLattice L;
+  geometry::Grid& grid = L.grid;
+  grid.nx = std::max(4, int(std::lround(lx * nodes_per_d_min / d_min)));
+  grid.dx = lx / grid.nx;
+  grid.ny = std::max(4, int(std::lround(ly / grid.dx)));
+  if (std::abs(grid.ny * grid.dx - ly) > 1e-6 * ly)
+    throw InputError(fmt::format("box.ly = {:g} m is not a whole number of lattice spacings (dx = lx/{} = {:g} m); "
+                                 "use a box with ly/lx rational at this resolution",
+                                 ly, grid.nx, grid.dx));
+  const int n_slab = int(std::ceil(grain_top / grid.dx - 1e-9));
+  const int b = std::max(2, buffer_nodes);
+  grid.nz = n_slab + 2 * b;
+  grid.origin = Vec3(0, 0, -b * grid.dx);
+  grid.periodic = {true, true, false};
+  L.slab_lo = b;
+  L.slab_hi = b + n_slab;
+  return L;
+}
+
 namespace {
 
 void add_stage(QuickResult& r, const std::string& name, const Stopwatch& sw) {
@@ -139,19 +159,10 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
 
   // ---- 2. the lattice: a slab holding every grain, [0, n_slab dx) (dL <= n_slab dx), between fluid layers and Zou-He faces
   sw = Stopwatch();
-  geometry::Grid grid;
-  grid.nx = std::max(4, int(std::lround(sp.box.lx * sp.nodes_per_d_min / d_min)));
-  grid.dx = sp.box.lx / grid.nx;
-  grid.ny = std::max(4, int(std::lround(sp.box.ly / grid.dx)));
-  if (std::abs(grid.ny * grid.dx - sp.box.ly) > 1e-6 * sp.box.ly)
-    throw InputError(fmt::format("box.ly = {:g} m is not a whole number of lattice spacings (dx = lx/{} = {:g} m); "
-                                 "use a box with ly/lx rational at this resolution",
-                                 sp.box.ly, grid.nx, grid.dx));
-  const int n_slab = int(std::ceil(H / grid.dx - 1e-9));
-  const int b = std::max(2, sp.buffer_nodes);
-  grid.nz = n_slab + 2 * b;
-  grid.origin = Vec3(0, 0, -b * grid.dx);
-  grid.periodic = {true, true, false};
+  const BedLattice lat = bed_lattice(sp.box.lx, sp.box.ly, d_min, H, sp.nodes_per_d_min, sp.buffer_nodes);
+  const geometry::Grid& grid = lat.grid;
+  const int n_slab = lat.slab_hi - lat.slab_lo;
+  const int b = lat.slab_lo;
   // The drive (a body force over the slab [0, n_slab dx), which holds every grain) is set so that
   // the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
   const double slab_length = n_slab * grid.dx;

@@ -155,6 +155,16 @@ struct QuickResult {
 
 QuickResult run_quick_condition(QuickSpec spec, Progress& progress);
 
+// The fixed bed's lattice: nodes_per_d_min across d_min, x and y periodic over the box, a slab
+// [0, n_slab dx) holding every grain (n_slab dx >= grain_top) between buffer_nodes (at least 2)
+// fluid layers and the two Zou-He faces. run_quick_condition's, and the convergence study's
+// (tests/unit/coupling/steady_study.cpp).
+struct BedLattice {
+  geometry::Grid grid;
+  int slab_lo = 0, slab_hi = 0;  // node layers of the slab
+};
+BedLattice bed_lattice(double lx, double ly, double d_min, double grain_top, double nodes_per_d_min, int buffer_nodes);
+
 // Least-squares intersection of lines y = a_k + b_k x: the (x, y) minimizing
 // sum_k (a_k + b_k x - y)^2. Returns false when the slopes are all equal.
 bool line_intersection(const std::vector<double>& a, const std::vector<double>& b, double& x, double& y);

@@ -8,26 +8,150 @@
 
 namespace qs::lbm {
 namespace {
-double norm3(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-double rel_change(const std::array<double, 3>& now, const std::array<double, 3>& before) {
-  const std::array<double, 3> d{now[0] - before[0], now[1] - before[1], now[2] - before[2]};
+using V3 = std::array<double, 3>;
+double norm3(const V3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double rel_change(const V3& now, const V3& before) {
   const double scale = std::max(norm3(now), norm3(before));
   if (scale == 0.0) return 0.0;  // nothing moves and nothing pushes: trivially steady
-  return norm3(d) / scale;
+  return norm3(sub(now, before)) / scale;
 }
-std::array<double, 3> total_force(const FlowSolver& s) {
-  std::array<double, 3> t{};
-  for (const auto& f : s.object_forces({}))
-    for (int a = 0; a < 3; ++a) t[a] += f.force[a];
+double ratio(double a, double scale) { return scale > 0 ? a / scale : 0.0; }
+V3 sum(const std::vector<V3>& f) {
+  V3 t{};
+  for (const auto& x : f)
+    for (int a = 0; a < 3; ++a) t[a] += x[a];
   return t;
 }
+V3 total_force(const std::vector<ObjectForce>& f) {
+  V3 t{};
+  for (const auto& x : f)
+    for (int a = 0; a < 3; ++a) t[a] += x.force[a];
+  return t;
+}
+// Mean |F| over the entries that carry force (an unused wall or a periodic face carries none).
+double mean_force(const std::vector<V3>& f) {
+  double mx = 0;
+  for (const auto& x : f) mx = std::max(mx, norm3(x));
+  double s = 0;
+  int n = 0;
+  for (const auto& x : f)
+    if (norm3(x) > 1e-12 * mx) {
+      s += norm3(x);
+      ++n;
+    }
+  return n > 0 ? s / n : 0.0;
+}
+// Below this share of the tolerance, one window's change cannot add up to the tolerance unless
+// the decay per window is slower than 0.999: converged even where round-off hides the decay.
+constexpr double kFloor = 1e-3;
 }  // namespace
+
+std::vector<V3> SteadyMonitor::with_offset(const std::vector<ObjectForce>& f) const {
+  std::vector<V3> out(f.size());
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    out[k] = f[k].force;
+    if (k < o_.force_offset.size())
+      for (int a = 0; a < 3; ++a) out[k][a] += o_.force_offset[k][a];
+  }
+  return out;
+}
+
+void SteadyMonitor::start(const V3& velocity_sum, const std::vector<ObjectForce>& forces) {
+  u_prev_ = velocity_sum;
+  f_prev_ = with_offset(forces);
+  df_prev_.clear();
+  du_prev_ = {};
+  ratio_prev_ = std::numeric_limits<double>::quiet_NaN();
+  tail_ = std::numeric_limits<double>::infinity();
+  windows_ = 0;
+  r_ = SteadyReport{};
+}
+
+bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) {
+  const auto f = with_offset(forces);
+  ++windows_;
+  // The residual of the window rule, as before issue 14: total force without offsets.
+  std::vector<ObjectForce> prev(f_prev_.size());
+  for (std::size_t k = 0; k < f_prev_.size(); ++k) {
+    prev[k].force = f_prev_[k];
+    if (k < o_.force_offset.size())
+      for (int a = 0; a < 3; ++a) prev[k].force[a] -= o_.force_offset[k][a];
+  }
+  r_.velocity_residual = rel_change(u, u_prev_);
+  r_.force_residual = rel_change(total_force(forces), total_force(prev));
+  r_.residual = std::max(r_.velocity_residual, r_.force_residual);
+
+  // Changes in this window, their norms, and the decay against the previous window.
+  std::vector<V3> df(f.size());
+  double n2 = 0, n2_prev = 0;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    df[k] = k < f_prev_.size() ? sub(f[k], f_prev_[k]) : V3{};
+    n2 += df[k][0] * df[k][0] + df[k][1] * df[k][1] + df[k][2] * df[k][2];
+    if (k < df_prev_.size()) n2_prev += df_prev_[k][0] * df_prev_[k][0] + df_prev_[k][1] * df_prev_[k][1] + df_prev_[k][2] * df_prev_[k][2];
+  }
+  const V3 du = sub(u, u_prev_);
+  double q = std::numeric_limits<double>::quiet_NaN();
+  if (windows_ >= 2) {
+    const double qf = n2_prev > 0 ? std::sqrt(n2 / n2_prev) : (n2 > 0 ? INFINITY : 0.0);
+    const double nu_prev = norm3(du_prev_);
+    const double qu = nu_prev > 0 ? norm3(du) / nu_prev : (norm3(du) > 0 ? INFINITY : 0.0);
+    q = std::max(qf, qu);
+  }
+  // r: the larger of the last two ratios (one window's ratio can dip while a slower mode takes over).
+  const double r = std::isnan(ratio_prev_) || std::isnan(q) ? std::numeric_limits<double>::quiet_NaN()
+                                                             : std::max(q, ratio_prev_);
+  ratio_prev_ = q;
+  r_.decay_rate = r;
+  tail_ = (!std::isnan(r) && r < 1) ? r / (1 - r) : std::numeric_limits<double>::infinity();
+
+  const V3 total = sum(f);
+  const double fmean = mean_force(f);
+  double worst_change = 0;
+  for (const auto& d : df) worst_change = std::max(worst_change, norm3(d));
+  const double c_total = ratio(norm3(sum(df)), norm3(total));
+  const double c_object = ratio(worst_change, fmean);
+  const double c_velocity = ratio(norm3(du), norm3(u));
+  const double c_max = std::max({c_total, c_object, c_velocity});
+  if (std::isfinite(tail_)) {
+    r_.total_force_error = c_total * tail_;
+    r_.object_force_error = c_object * tail_;
+    r_.velocity_error = c_velocity * tail_;
+    r_.error_estimate = std::max({r_.total_force_error, r_.object_force_error, r_.velocity_error});
+  } else {
+    r_.total_force_error = r_.object_force_error = r_.velocity_error = r_.error_estimate =
+        c_max == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+  }
+  u_prev_ = u;
+  du_prev_ = du;
+  f_prev_ = f;
+  df_prev_ = std::move(df);
+  if (o_.rule == StopRule::window) return r_.residual < o_.tolerance;
+  if (windows_ >= 3 && r_.error_estimate < o_.tolerance) return true;
+  return windows_ >= 2 && c_max < kFloor * o_.tolerance;
+}
+
+std::vector<V3> SteadyMonitor::extrapolated_forces() const {
+  auto f = f_prev_;
+  if (std::isfinite(tail_))
+    for (std::size_t k = 0; k < f.size() && k < df_prev_.size(); ++k)
+      for (int a = 0; a < 3; ++a) f[k][a] += df_prev_[k][a] * tail_;
+  return f;
+}
+
+V3 SteadyMonitor::extrapolated_velocity_sum() const {
+  V3 u = u_prev_;
+  if (std::isfinite(tail_))
+    for (int a = 0; a < 3; ++a) u[a] += du_prev_[a] * tail_;
+  return u;
+}
 
 SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress) {
   const auto& t = s.topology();
   const long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
-  SteadyReport r;
-  std::array<double, 3> u_prev = s.moments().velocity_sum, f_prev = total_force(s);
+  SteadyMonitor mon(o);
+  mon.start(s.moments().velocity_sum, s.object_forces({}));
+  bool converged = false;
   long done = 0;
   while (done < o.max_steps) {
     const long n = std::min(window, o.max_steps - done);
@@ -41,19 +165,16 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
           "lattice units); lower the pressure drop or body force (Mach), raise lattice.tau, or refine the lattice",
           s.steps_done(), x[0], x[1], x[2], h.rho_min, h.rho_max, h.u_max));
     }
-    const auto u = s.moments().velocity_sum;
-    const auto f = total_force(s);
-    r.velocity_residual = rel_change(u, u_prev);
-    r.force_residual = rel_change(f, f_prev);
-    r.residual = std::max(r.velocity_residual, r.force_residual);
-    u_prev = u;
-    f_prev = f;
-    if (progress) progress(s.steps_done(), r.residual, h);
-    if (done >= o.min_steps && r.residual < o.tolerance) {
-      r.converged = true;
+    const bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
+    if (progress) progress(s.steps_done(), mon.report().residual, h);
+    if (done >= o.min_steps && met) {
+      converged = true;
       break;
     }
   }
+  SteadyReport r = mon.report();
+  r.converged = converged;
+  r.window = window;
   r.steps = s.steps_done();
   return r;
 }

@@ -1,19 +1,43 @@
 #pragma once
-// Steady-state driver: steps the solver in windows of `check_every` steps; after each window the
-// relative change of the summed fluid velocity and of the total force on all solids is the
-// residual. Converged when both fall below `tolerance` in one window. Every window also checks
-// the state (finite, density in [0.5, 1.5]) and throws DivergenceError naming step and cell.
+// Steady-state driver: steps the solver in windows of `check_every` steps; after each window it
+// measures the relative change of the summed fluid velocity and of the total force on all solids
+// (the residual) and, from the decay of those changes, estimates how far the state still is from
+// the steady one (SteadyMonitor). Every window also checks the state (finite, density in
+// [0.5, 1.5]) and throws DivergenceError naming step and cell.
+//
+// Stokes flow is a linear fixed-point iteration: once the fast transients are gone, the change
+// per window decays geometrically, delta_n = r delta_{n-1}, and what is still to come is the tail
+// of a geometric series, delta_n r/(1 - r). The estimate uses r = the largest of the last two
+// observed ratios of the windowed changes (forces of every object and the velocity sum), and is
+// applied to the total force, to every object's force and to the velocity sum.
+//
+// Two stop rules:
+//   window:       residual < tolerance (the rule before issue 14). What is left is about
+//                 tolerance r/(1-r): ~10 tolerance at r = 0.9 per window.
+//   extrapolated: the estimated distance to steady state of the total force, of the worst object's
+//                 force (over the mean |F| of the objects) and of the velocity sum is below
+//                 tolerance (each relative), with a decay seen (r < 1) in three windows running.
+//                 tests/unit/lbm/test_steady.cpp checks that the estimate bounds the true error.
+#include <array>
 #include <functional>
+#include <limits>
+#include <vector>
 
 #include "lbm/solver.hpp"
 
 namespace qs::lbm {
+
+enum class StopRule { window, extrapolated };
 
 struct SteadyOptions {
   long max_steps = 200000;
   double tolerance = 1e-8;
   long check_every = 0;  // 0: automatic (twice the longest box edge, at least 50)
   long min_steps = 0;    // never stop before this
+  StopRule rule = StopRule::window;
+  // Per entry of object_forces (objects, then walls): added to the force before the relative
+  // measures (a caller that reports F + G V_i per grain gives G V_i). Empty: none.
+  std::vector<std::array<double, 3>> force_offset;
 };
 
 struct SteadyReport {
@@ -21,6 +45,43 @@ struct SteadyReport {
   bool converged = false;
   double residual = 0;
   double velocity_residual = 0, force_residual = 0;
+  // The geometric estimate (whatever the rule): r, the decay of the change per window, and the
+  // estimated distance to the steady state, relative, of the total force, of the worst object's
+  // force (|F_k,inf - F_k| / mean_k |F_k|) and of the velocity sum; error_estimate = the largest.
+  // Infinite while no decay has been seen (fewer than three windows, or r >= 1).
+  long window = 0;
+  double decay_rate = std::numeric_limits<double>::quiet_NaN();
+  double error_estimate = std::numeric_limits<double>::infinity();
+  double total_force_error = std::numeric_limits<double>::infinity();
+  double object_force_error = std::numeric_limits<double>::infinity();
+  double velocity_error = std::numeric_limits<double>::infinity();
+};
+
+// The bookkeeping of run_to_steady, apart so that a caller stepping the solver itself (the
+// convergence study, tests/unit/coupling/steady_study.cpp) applies the same rule.
+class SteadyMonitor {
+ public:
+  explicit SteadyMonitor(const SteadyOptions& o) : o_(o) {}
+  // The state at the start (before the first window).
+  void start(const std::array<double, 3>& velocity_sum, const std::vector<ObjectForce>& forces);
+  // After a window: updates the report's residuals and estimates; true when the rule is met
+  // (min_steps aside).
+  bool update(const std::array<double, 3>& velocity_sum, const std::vector<ObjectForce>& forces);
+  const SteadyReport& report() const { return r_; }
+  // Extrapolated steady values (Aitken: X + delta r/(1-r)) of every entry's force (offset
+  // included) and of the velocity sum; the current values while no decay is seen.
+  std::vector<std::array<double, 3>> extrapolated_forces() const;
+  std::array<double, 3> extrapolated_velocity_sum() const;
+
+ private:
+  std::vector<std::array<double, 3>> with_offset(const std::vector<ObjectForce>& f) const;
+  SteadyOptions o_;
+  SteadyReport r_;
+  std::array<double, 3> u_prev_{}, du_prev_{};
+  std::vector<std::array<double, 3>> f_prev_, df_prev_;
+  double ratio_prev_ = std::numeric_limits<double>::quiet_NaN();
+  double tail_ = std::numeric_limits<double>::infinity();  // r/(1-r), inf while unknown
+  int windows_ = 0;
 };
 
 using SteadyProgress = std::function<void(long step, double residual, const Health& h)>;
