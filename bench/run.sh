@@ -47,14 +47,20 @@ for r in $(seq "$reps"); do
     b=${v%%:*}; prec=${v#*:}
     bin=$qs; [ "$b" = portable ] && bin=$portable
     kernel=""; [ "$b" = reference ] && kernel=reference
+    rm -f "$out/lbm-$b-$prec/result.json"
     OMP_NUM_THREADS=$threads QS_LBM_KERNEL=$kernel "$bin" run "$root/bench/lbm.toml" --out "$out/lbm-$b-$prec" --quiet \
-      --set lattice.precision=$prec 2>/dev/null || true
-    vals[$v]="${vals[$v]:-} $(mlups "$out/lbm-$b-$prec/result.json")"
+      --set lattice.precision=$prec 2>"$out/lbm-$b-$prec.log" || true
+    if [ -f "$out/lbm-$b-$prec/result.json" ]; then
+      vals[$v]="${vals[$v]:-} $(mlups "$out/lbm-$b-$prec/result.json")"
+    else
+      echo "bench: $v run failed (no result.json): $(grep -v '^warning' "$out/lbm-$b-$prec.log" | tail -1)" >&2
+    fi
   done
   # The bandwidth in the same rounds (a shared machine's load moves both alike).
   OMP_NUM_THREADS=$threads "$out/stream" > "$out/stream-$r.json"
 done
-for v in $variants; do res[$v]=$(median ${vals[$v]}); done
+for v in $variants; do [ -n "${vals[$v]:-}" ] && res[$v]=$(median ${vals[$v]}); done
+[ -n "${res[native:double]:-}" ] && [ -n "${res[native:float]:-}" ] || { echo "bench: the native runs failed" >&2; exit 1; }
 /usr/bin/python3 - "$out"/stream-*.json > "$out/stream.json" <<'PY'
 import json, statistics, sys
 runs = [json.load(open(p)) for p in sys.argv[1:]]
@@ -85,42 +91,45 @@ if sys.argv[3]:
     r.update(palabos_mlups=p, ratio_quicksand_over_palabos=d / p)
     line += f", Palabos {p:.2f};  quicksand/Palabos = {d/p:.2f}"
 line += f", float/double = {f/d:.2f}"
-if sys.argv[5]:
+if sys.argv[5] and sys.argv[6]:
     pd, pf = float(sys.argv[5]), float(sys.argv[6])
     r.update(portable_double_mlups=pd, portable_float_mlups=pf,
              ratio_native_over_portable_double=d / pd, ratio_native_over_portable_float=f / pf)
     line += f"\nportable build (QS_NATIVE=OFF): double {pd:.2f}, float {pf:.2f}; native/portable = {d/pd:.2f} (double), {f/pf:.2f} (float)"
-if sys.argv[7]:
+if sys.argv[7] and sys.argv[8]:
     rd, rf = float(sys.argv[7]), float(sys.argv[8])
     r.update(reference_kernel_double_mlups=rd, reference_kernel_float_mlups=rf,
              ratio_kernel_over_reference_double=d / rd, ratio_kernel_over_reference_float=f / rf)
     line += f"\nreference kernel (node by node, same binary): double {rd:.2f}, float {rf:.2f}; kernel/reference = {d/rd:.2f} (double), {f/rf:.2f} (float)"
-# The roofline: bandwidth / bytes per update. The bandwidth is the best of the two kernels whose
-# traffic is exactly the bytes they name, as the sweep's is (streaming-store copy, scale in
-# place); STREAM's copy and triad are kept for reference (they do not count the write-allocate
-# read an ordinary store may add).
+# The roofline: bandwidth / bytes per update, both counted as real traffic. The sweep reads one
+# lattice and writes the other with streaming stores, so its bandwidth is that of the copy with
+# streaming stores (the same two streams, 16 B per element really moved); without streaming
+# stores, STREAM's copy counted with its write-allocate read (24 B per element). The scale in
+# place (an in-place sweep's pattern) and STREAM's own counts are reported beside it.
 s = json.load(open(sys.argv[9]))
-bw = max(s["copy_streaming_stores_gbs"], s["scale_in_place_gbs"])
 r.update(bandwidth_threads=s["threads"], bandwidth_copy_gbs=s["copy_gbs"], bandwidth_triad_gbs=s["triad_gbs"],
-         bandwidth_copy_streaming_stores_gbs=s["copy_streaming_stores_gbs"], bandwidth_scale_in_place_gbs=s["scale_in_place_gbs"],
-         roofline_bandwidth_gbs=bw)
+         bandwidth_copy_streaming_stores_gbs=s["copy_streaming_stores_gbs"], bandwidth_scale_in_place_gbs=s["scale_in_place_gbs"])
 line += (f"\nbandwidth ({s['threads']} threads, median of {s['runs']}): STREAM copy {s['copy_gbs']:.1f}, triad {s['triad_gbs']:.1f}, "
          f"streaming-store copy {s['copy_streaming_stores_gbs']:.1f}, scale in place {s['scale_in_place_gbs']:.1f} GB/s")
 for prec, m, tp in (("double", d, sys.argv[10]), ("float", f, sys.argv[11])):
     t = json.load(open(tp))
     b = t["bytes_per_update"]
+    bw = s["copy_streaming_stores_gbs"] if t["streaming_stores"] else 1.5 * s["copy_gbs"]
     roof = bw * 1e9 / b / 1e6
+    roof_inplace = s["scale_in_place_gbs"] * 1e9 / b / 1e6
     r.update({f"bytes_per_update_{prec}": b, f"bytes_breakdown_{prec}": {k: t[k] for k in (
                   "populations_read", "populations_written", "write_allocate", "index", "links_read", "mask")},
-              f"streaming_stores_{prec}": t["streaming_stores"],
+              f"streaming_stores_{prec}": t["streaming_stores"], f"roofline_bandwidth_gbs_{prec}": bw,
               f"roofline_mlups_{prec}": roof, f"roofline_fraction_{prec}": m / roof,
+              f"roofline_fraction_vs_scale_in_place_{prec}": m / roof_inplace,
               f"roofline_fraction_vs_stream_copy_{prec}": m / (s["copy_gbs"] * 1e9 / b / 1e6),
               f"roofline_fraction_vs_stream_triad_{prec}": m / (s["triad_gbs"] * 1e9 / b / 1e6)})
     line += (f"\n{prec}: {b:.0f} B per fluid-node update (populations read {t['populations_read']:.0f} + written "
              f"{t['populations_written']:.0f} + write-allocate {t['write_allocate']:.0f}"
              f"{' (streaming stores)' if t['streaming_stores'] else ''} + pull plan {t['index']:.1f} + links "
              f"{t['links_read']:.1f} + mask {t['mask']:.0f}); roofline {bw:.1f} GB/s / {b:.0f} B = {roof:.1f} MLUPS, "
-             f"reached {m:.1f} = {100 * m / roof:.0f} %")
+             f"reached {m:.1f} = {100 * m / roof:.0f} % ({100 * m / roof_inplace:.0f} % of the scale-in-place roofline "
+             f"{roof_inplace:.1f})")
 json.dump(r, open(path, "w"), indent=2)
 print(line)
 PY

@@ -20,16 +20,20 @@ cn = 2 * alpha * math.sqrt(0.5 * mean_mass * kn)
 O.periodic = True
 O.cell.hSize = Matrix3(lx, 0, 0, 0, ly, 0, 0, 0, 3 * top)
 mat = O.materials.append(ViscElMat(kn=2 * kn, cn=2 * cn, ks=0, cs=0, frictionAngle=0, density=rho))
-# The floor: an infinite wall at z = 0 (the periodic collider accepts it with allowBiggerThanPeriod).
-O.bodies.append(wall(0, axis=2, sense=1, material=mat))
+# The floor: a fixed box filling the cell's x-y period, its top face at z = 0. (An infinite wall,
+# as before, hangs YADE 2023.02a's periodic collider at its first re-sort, when the grains have
+# fallen the Verlet distance: ~12 000 steps here. The sphere-box contact is the same plane
+# contact with the same material, hence the same law.)
+dmin = min(r[3] for r in rows)
+O.bodies.append(box(center=(0.5 * lx, 0.5 * ly, -0.5 * dmin), extents=(0.5 * lx, 0.5 * ly, 0.5 * dmin), fixed=True,
+                    material=mat))
 for x, y, z, d in rows:
     O.bodies.append(sphere((x, y, z), 0.5 * d, material=mat))
-dmin = min(r[3] for r in rows)
 O.engines = [
     ForceResetter(),
-    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=0.2 * dmin,
+    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Box_Aabb()], verletDist=0.2 * dmin,
                           allowBiggerThanPeriod=True),
-    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
+    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()], [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
                     [Law2_ScGeom_ViscElPhys_Basic()]),
     NewtonIntegrator(damping=0, gravity=(0, 0, -g)),
 ]
