@@ -27,6 +27,7 @@ import argparse
 import csv
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -35,30 +36,38 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# (label, driver arguments). The first trial of a case is "today".
+# (label, driver arguments). The trial whose arguments are the reference's is "today" for paper (the
+# reference's own start); the label "today" marks it. Paper trials run to a fixed number of steps:
+# a slow staggered mode (u_z alternating layer by layer, decay ~1e-4 per step at tau >= 0.7 and
+# slower below) keeps the residual from falling fast, so a residual target would run for hours.
 TRIALS = {
     "paper": {
         "old_tol": 1e-5,  # the quick condition's flow.tolerance before issue 14 (window rule)
+        "vel_tol": 1e-3,  # the quick condition's flux tolerance (10 x flow.tolerance)
         "ref": ["tau=1"],
         "trials": [
-            ("today: tau 1, from rest", ["tau=1"]),
-            ("tau 0.6", ["tau=0.6", "keep_re=1"]),
-            ("tau 0.55", ["tau=0.55", "keep_re=1"]),
-            ("tau 0.52", ["tau=0.52", "keep_re=1"]),
-            ("tau 0.55, fixed drive (Re x 100)", ["tau=0.55"]),
-            ("tau 0.55, Kozeny-Carman start", ["tau=0.55", "keep_re=1", "start=darcy"]),
+            ("today: tau 1, from rest", None),
+            ("tau 0.9", ["tau=0.9", "keep_re=1", "max_steps=16000"]),
+            ("tau 0.8", ["tau=0.8", "keep_re=1", "max_steps=16000"]),
+            ("tau 0.7", ["tau=0.7", "keep_re=1", "max_steps=24000"]),
+            ("tau 0.6", ["tau=0.6", "keep_re=1", "max_steps=24000"]),
+            ("tau 0.55", ["tau=0.55", "keep_re=1", "max_steps=13800"]),
+            ("tau 0.52", ["tau=0.52", "keep_re=1", "max_steps=24000"]),
+            ("tau 0.55, Kozeny-Carman start", ["tau=0.55", "keep_re=1", "start=darcy", "max_steps=3000"]),
         ],
     },
     "sc": {
         "old_tol": 1e-7,  # validation/sc_drag_c0125's run.tolerance (window rule)
+        "vel_tol": 1e-4,  # K needs the flux as much as the force
         "ref": ["tau=1"],
         "trials": [
             ("today: tau 5, from rest", ["tau=5"]),
             ("tau 7", ["tau=7"]),
             ("tau 10", ["tau=10"]),
-            ("tau 20", ["tau=20"]),
+            ("tau 20", ["tau=20", "max_steps=3000"]),
             ("tau 5, Kozeny-Carman start", ["tau=5", "start=darcy"]),
-            ("tau 10, force-balance rescale x3", ["tau=10", "rescale=3"]),
+            ("tau 5, force-balance rescale 10 x 26 steps", ["tau=5", "rescale=10", "rescale_every=26"]),
+            ("tau 10, force-balance rescale x 3 windows", ["tau=10", "rescale=3"]),
             ("tau 10, force-balance rescale 10 x 26 steps", ["tau=10", "rescale=10", "rescale_every=26"]),
         ],
     },
@@ -86,7 +95,7 @@ def read_record(path):
     raw = open(path, "rb").read()
     n = int(np.frombuffer(raw[16:24], dtype=np.int64)[0])
     dt = np.dtype([("step", np.int64), ("kind", np.int64), ("n", np.int64), ("q", np.float64), ("f", np.float64, (n, 3))])
-    return np.frombuffer(raw, dtype=dt)
+    return np.frombuffer(raw[: len(raw) // dt.itemsize * dt.itemsize], dtype=dt)  # a stopped run's last record may be cut
 
 
 def errors(rec, q_ref, f_ref):
@@ -97,12 +106,37 @@ def errors(rec, q_ref, f_ref):
 
 
 def steps_to(steps, err, tol):
-    """The step of the first sample after the last one at or above tol (None: never below)."""
+    """The step of the first sample after the last one at or above tol (None: never below; the first
+    sample's step when none is above)."""
     above = np.nonzero(err >= tol)[0]
     if len(above) == 0:
-        return 0
+        return int(steps[0])
     i = above[-1] + 1
     return int(steps[i]) if i < len(steps) else None
+
+
+def mpe(seq, k):
+    """Minimal polynomial extrapolation (Cabay & Jackson 1976) of k modes from k + 2 samples."""
+    u = np.diff(seq, axis=0)
+    c, *_ = np.linalg.lstsq(u[:k].T, -u[k], rcond=None)
+    g = np.append(c, 1.0)
+    return (g[:, None] * seq[: k + 1]).sum(axis=0) / g.sum()
+
+
+def mpe_steps(raw, windows, q_ref, f_ref, k, tol=1e-4):
+    """Steps after which the MPE of the last k + 2 window-end states (forces and flux) stays within tol."""
+    at = {int(s): i for i, s in enumerate(raw["step"])}
+    idx = [at[int(s)] for s in windows if int(s) in at]
+    w = raw[idx]
+    x = np.concatenate([w["f"].reshape(len(w), -1), w["q"][:, None]], axis=1)
+    steps, err = [], []
+    for n in range(k + 1, len(w)):
+        e = mpe(x[n - k - 1 : n + 1], k)
+        f = e[:-1].reshape(-1, 3)
+        err.append(max(np.linalg.norm(f - f_ref, axis=1).max() / np.linalg.norm(f_ref, axis=1).mean(),
+                       np.linalg.norm(f.sum(axis=0) - f_ref.sum(axis=0)) / np.linalg.norm(f_ref.sum(axis=0))))
+        steps.append(int(w["step"][n]))
+    return steps_to(np.array(steps), np.array(err), tol) if steps else None
 
 
 def run_driver(exe, args, cwd, log):
@@ -112,9 +146,9 @@ def run_driver(exe, args, cwd, log):
         subprocess.run([str(exe)] + args, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, check=True)
 
 
-def analyse(case, label, d, q_ref, f_ref, old_tol):
+def analyse(case, label, d, q_ref, f_ref, old_tol, vel_tol):
     rec = read_record(d / "record.bin")
-    summ = json.load(open(d / "summary.json"))
+    summ = json.loads(re.sub(r":\s*-?(inf|nan)\b", ": null", (d / "summary.json").read_text()))
     raw, ext = rec[rec["kind"] == 0], rec[rec["kind"] == 1]
     t, w, fl = errors(raw, q_ref, f_ref)
     fw = np.maximum(t, w)
@@ -127,12 +161,20 @@ def analyse(case, label, d, q_ref, f_ref, old_tol):
 
     # the stop rules, from the monitor's windows: the window rule at old_tol, the extrapolated at 1e-4
     old = next((int(r["step"]) for r in trace if float(r["residual"]) < old_tol), None)
-    new = summ["new_stop"] if summ["new_stop"] > 0 else None
-    new_est = summ["new_estimate"] if new else math.nan
+    # the extrapolated rule as lbm::SteadyMonitor applies it (StopRule::extrapolated): geometric decay,
+    # and twice the estimate below the tolerance, the flux's own (the quick condition: 10x) for the flux
+    new, new_est = None, math.nan
+    for r in trace:
+        ef = max(float(r["est_total"]), float(r["est_object"]))
+        if int(r.get("geometric", 0)) and 2 * ef < 1e-4 and 2 * float(r["est_velocity"]) < vel_tol:
+            new, new_est = int(r["step"]), max(ef, float(r["est_velocity"]))
+            break
     return {
         "case": case, "measure": label, "tau": summ["tau"], "window": summ["window"],
         "steps_fw_1e-4": steps_to(raw["step"], fw, 1e-4), "steps_flux_1e-4": steps_to(raw["step"], fl, 1e-4),
         "steps_x_fw_1e-4": steps_to(ext["step"], np.maximum(xt, xw), 1e-4),
+        "steps_mpe2_fw_1e-4": mpe_steps(raw, ext["step"], q_ref, f_ref, 2),
+        "steps_mpe3_fw_1e-4": mpe_steps(raw, ext["step"], q_ref, f_ref, 3),
         "old_rule_steps": old, "old_rule_error": err_at(old),
         "new_rule_steps": new, "new_rule_error": err_at(new), "new_rule_estimate": new_est,
         "final_steps": int(raw["step"][-1]), "final_fw": float(fw[-1]), "final_flux": float(fl[-1]),
@@ -149,7 +191,7 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="keep every run whose summary.json exists")
     ap.add_argument("--table-only", action="store_true")
     a = ap.parse_args()
-    exe = Path(a.bin) / "steady_study"
+    exe = (Path(a.bin) / "steady_study").resolve()
     out = Path(a.out)
     rows = []
     for case in a.case.split(","):
@@ -160,20 +202,22 @@ def main():
             run_driver(exe, base + spec["ref"] + ["ref_out=ref.csv", "record=record.bin", f"old_tol={spec['old_tol']}"],
                        refdir, "log.txt")
         q_ref, f_ref = read_ref(refdir / "ref.csv")
-        rows.append(analyse(case, "reference (tau 1, residual 1e-10)", refdir, q_ref, f_ref, spec["old_tol"]))
+        if case != "paper":
+            rows.append(analyse(case, "reference: tau 1 from rest", refdir, q_ref, f_ref, spec["old_tol"], spec["vel_tol"]))
         for label, args in spec["trials"]:
-            d = refdir if args == spec["ref"] else out / case / slug(args)  # today's paper run is the reference's start
-            if not a.table_only and not (a.reuse and (d / "summary.json").exists()):
-                # to a residual of 1e-9: the tail shows each trial's own steady answer against the reference's
+            d = refdir if args is None else out / case / slug(args)  # today's paper run is the reference's start
+            if args is not None and not a.table_only and not (a.reuse and (d / "summary.json").exists()):
+                # to a residual of 1e-9 (or max_steps): the tail shows each trial's own steady answer
                 run_driver(exe, base + args + ["residual=1e-9", "record=record.bin", f"old_tol={spec['old_tol']}"], d,
                            "log.txt")
-            rows.append(analyse(case, label, d, q_ref, f_ref, spec["old_tol"]))
+            rows.append(analyse(case, label, d, q_ref, f_ref, spec["old_tol"], spec["vel_tol"]))
     # factors against today (the first trial of each case), steps to 1e-4
     for case in {r["case"] for r in rows}:
         today = next(r for r in rows if r["case"] == case and r["measure"].startswith("today"))
         for r in rows:
             if r["case"] == case:
-                for k in ("steps_fw_1e-4", "steps_x_fw_1e-4", "new_rule_steps", "old_rule_steps"):
+                for k in ("steps_fw_1e-4", "steps_x_fw_1e-4", "steps_mpe2_fw_1e-4", "steps_mpe3_fw_1e-4", "new_rule_steps",
+                          "old_rule_steps"):
                     r["factor_" + k] = today["steps_fw_1e-4"] / r[k] if r.get(k) else math.nan
     out.mkdir(parents=True, exist_ok=True)
     keys = list(rows[0].keys())
@@ -181,15 +225,16 @@ def main():
         wr = csv.DictWriter(fh, fieldnames=keys)
         wr.writeheader()
         wr.writerows(rows)
-    lines = ["| case | measure | steps to 1e-4 (F) | x today | flux | Aitken | window rule (steps, error) | "
-             "extrapolated rule 1e-4 (steps, error, estimate) | answer vs ref (F, flux) |",
+    lines = ["| case | measure | steps to 1e-4 (F) | factor | flux to 1e-4 | Aitken / MPE-2 / MPE-3 to 1e-4 | "
+             "window rule (steps, error) | extrapolated rule 1e-4 (steps, error, estimate) | last (steps, F, flux) |",
              "|---|---|---|---|---|---|---|---|---|"]
-    fmt = lambda v: "-" if v is None or (isinstance(v, float) and math.isnan(v)) else (f"{v:.2e}" if isinstance(v, float) else str(v))
+    fmt = lambda v: "-" if v is None or (isinstance(v, float) and math.isnan(v)) else (f"{v:.1e}" if isinstance(v, float) else str(v))
     for r in rows:
         lines.append(f"| {r['case']} | {r['measure']} | {fmt(r['steps_fw_1e-4'])} | {r['factor_steps_fw_1e-4']:.2f} | "
-                     f"{fmt(r['steps_flux_1e-4'])} | {fmt(r['steps_x_fw_1e-4'])} | {fmt(r['old_rule_steps'])}, "
-                     f"{fmt(r['old_rule_error'])} | {fmt(r['new_rule_steps'])}, {fmt(r['new_rule_error'])}, "
-                     f"{fmt(r['new_rule_estimate'])} | {fmt(r['final_fw'])}, {fmt(r['final_flux'])} |")
+                     f"{fmt(r['steps_flux_1e-4'])} | {fmt(r['steps_x_fw_1e-4'])} / {fmt(r['steps_mpe2_fw_1e-4'])} / "
+                     f"{fmt(r['steps_mpe3_fw_1e-4'])} | {fmt(r['old_rule_steps'])}, {fmt(r['old_rule_error'])} | "
+                     f"{fmt(r['new_rule_steps'])}, {fmt(r['new_rule_error'])}, {fmt(r['new_rule_estimate'])} | "
+                     f"{r['final_steps']}, {fmt(r['final_fw'])}, {fmt(r['final_flux'])} |")
     (out / "steady_study.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

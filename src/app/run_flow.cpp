@@ -207,6 +207,15 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   j["steps"] = rep.steps;
   j["converged"] = rep.converged;
   j["residual"] = rep.residual;
+  // The extrapolated distance to the steady state (lbm/steady.hpp; the stop here is still the
+  // window rule, residual < run.tolerance): relative, of the total force, the worst object's force
+  // and the velocity sum, from the decay of the change per window.
+  // null while no decay has been seen (a run stopped in its first windows).
+  const auto finite = [](double x) { return std::isfinite(x) ? io::Json(x) : io::Json(nullptr); };
+  j["error_estimate"] = finite(rep.error_estimate);
+  j["steady_estimate"] = {{"total_force", finite(rep.total_force_error)}, {"object_force", finite(rep.object_force_error)},
+                          {"velocity", finite(rep.velocity_error)}, {"decay_per_window", finite(rep.decay_rate)},
+                          {"window", rep.window}};
   const double umax = solver->health().u_max;
   j["mach"] = umax / std::sqrt(1.0 / 3.0);
   j["reynolds"] = std::abs(units.velocity_to_si(U_lu)) * char_length / sc.fluid.kinematic_viscosity;

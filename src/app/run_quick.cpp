@@ -99,6 +99,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.bisection_steps = sc.bisection_steps;
   if (sc.grains.density <= sc.fluid.density)
     reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
+  const double q_tolerance = q.steady.tolerance;
   const auto R = coupling::run_quick_condition(std::move(q), progress);
 
   // ---- files
@@ -166,10 +167,12 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["reference_gradient"] = R.i_ref;
   j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
   j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
+  // the stop's estimates are null while no decay has been seen (result files hold finite numbers)
+  const auto finite = [](double x) { return std::isfinite(x) ? io::Json(x) : io::Json(nullptr); };
   io::Json lin = io::Json::array();
   for (const auto& c : R.linearity)
     lin.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio}, {"max_grain_deviation_over_weight", c.max_grain_deviation},
-                   {"reynolds", c.reynolds}, {"lbm_steps", c.steps}});
+                   {"reynolds", c.reynolds}, {"lbm_steps", c.steps}, {"error_estimate", finite(c.error_estimate)}});
   j["linearity_checks"] = lin;
   const auto& ref = R.reference;
   double W = 0;
@@ -180,7 +183,15 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                          {"superficial_velocity", ref.superficial_velocity}, {"permeability",
                           ref.superficial_velocity * sc.fluid.density * sc.fluid.kinematic_viscosity / ref.gradient},
                          {"lbm_steps", ref.steps}, {"converged", ref.converged}, {"mach", ref.u_max_lu * std::sqrt(3.0)},
-                         {"rho_range", {ref.rho_min, ref.rho_max}}};
+                         {"rho_range", {ref.rho_min, ref.rho_max}},
+                         // the stop (lbm/steady.hpp): the change in the last window, and the
+                         // extrapolated distance to the steady state it stopped on
+                         {"residual", ref.residual}, {"error_estimate", finite(ref.error_estimate)},
+                         {"steady_estimate", {{"total_force", finite(ref.total_force_error)},
+                                              {"grain_force", finite(ref.grain_force_error)},
+                                              {"velocity", finite(ref.velocity_error)},
+                                              {"decay_per_window", finite(ref.decay_rate)}, {"window", ref.window},
+                                              {"tolerance", q_tolerance}}}};
   j["submerged_weight_total"] = W;
   j["sigma_zz_bottom_at_rest"] = R.sigma_bottom_0;
   io::Json fits = io::Json::array();

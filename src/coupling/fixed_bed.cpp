@@ -102,12 +102,22 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   s.pressure_drop = gradient * s.sample_length;
   set_gradient(gradient);
   const long start = solver_->steps_done();
-  auto rep = lbm::run_to_steady(*solver_, spec_.steady, [&](long step, double res, const lbm::Health& h) {
+  // The stop rule measures the grain forces as reported, momentum exchange + G V_i.
+  lbm::SteadyOptions so = spec_.steady;
+  so.force_offset.assign(spec_.spheres.size(), {0, 0, 0});
+  for (std::size_t i = 0; i < spec_.spheres.size(); ++i) so.force_offset[i][2] = s.gradient_lu * volume_lu_[i];
+  auto rep = lbm::run_to_steady(*solver_, so, [&](long step, double res, const lbm::Health& h) {
     progress.tick("    lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
   });
   s.steps = rep.steps - start;
   s.converged = rep.converged;
   s.residual = rep.residual;
+  s.decay_rate = rep.decay_rate;
+  s.error_estimate = rep.error_estimate;
+  s.total_force_error = rep.total_force_error;
+  s.grain_force_error = rep.object_force_error;
+  s.velocity_error = rep.velocity_error;
+  s.window = rep.window;
   const auto f = solver_->object_forces(centres_lu_);
   const double fu = units_.force_to_si(1.0), tu = units_.torque_to_si(1.0);
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) {

@@ -53,6 +53,12 @@ struct FixedBedSolution {
   long steps = 0;
   bool converged = false;
   double residual = 0;
+  // lbm::SteadyReport's estimate: decay of the change per window, and the extrapolated distance to
+  // the steady state (relative; total force, worst grain over the mean |F|, velocity sum; the
+  // grains' forces with their G V_i part)
+  double decay_rate = 0, error_estimate = 0;
+  double total_force_error = 0, grain_force_error = 0, velocity_error = 0;
+  long window = 0;
   double wall_time_s = 0;
 };
 

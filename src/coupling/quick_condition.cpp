@@ -177,6 +177,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   fb.rho = sp.rho_w;
   fb.nu = sp.nu;
   fb.steady = sp.steady;
+  if (!(fb.steady.velocity_tolerance > 0)) fb.steady.velocity_tolerance = 10 * fb.steady.tolerance;
   FixedBed bed(std::move(fb));
   R.units = bed.units();
   R.porosity_lattice = bed.lattice_porosity(0.0, R.sample_length);
@@ -192,17 +193,25 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   // is linear, so the reference is solved at a gradient small enough for that bound to be
   // `reference_density_variation`, and the ramp scales it.
   sw = Stopwatch();
-  R.i_ref = sp.i_ref > 0
-                ? sp.i_ref
-                : bed.units().force_density_to_si(sp.reference_density_variation / (3.0 * n_slab)) / (gamma_w * to_slab);
+  // Below tau = 1 the velocity of a given G_lu grows as 1/nu_lu, and with it the lattice Reynolds
+  // number u d / nu_lu as 1/nu_lu^2 (x100 at tau = 0.55): the drive shrinks by nu_lu^2 there, so
+  // that the reference flow is as close to Stokes flow as at tau = 1 (and the ramp's linear scaling
+  // as exact) whatever tau is chosen for convergence.
+  const double nu_ratio = std::min(1.0, bed.units().nu_lu() / (0.5 / 3.0));
+  R.i_ref = sp.i_ref > 0 ? sp.i_ref
+                         : bed.units().force_density_to_si(sp.reference_density_variation * nu_ratio * nu_ratio /
+                                                           (3.0 * n_slab)) /
+                               (gamma_w * to_slab);
   pr.line("  lbm at the reference gradient i = {:.4g}", R.i_ref);
   R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr);
   if (!R.reference.converged)
     Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps",
                    R.reference.steps, R.reference.residual);
-  pr.line("    {} steps, {:.1f} s, sum Fz / (dp A) = {:.6f}, max|u| = {:.2e} lu, rho in [{:.6f}, {:.6f}]",
+  pr.line("    {} steps, {:.1f} s, sum Fz / (dp A) = {:.6f}, max|u| = {:.2e} lu, rho in [{:.6f}, {:.6f}]; distance to the "
+          "steady state {:.1e} (extrapolated, decay {:.3f} per {}-step window)",
           R.reference.steps, R.reference.wall_time_s, R.reference.total[2] / (R.reference.pressure_drop * R.area),
-          R.reference.u_max_lu, R.reference.rho_min, R.reference.rho_max);
+          R.reference.u_max_lu, R.reference.rho_min, R.reference.rho_max, R.reference.error_estimate,
+          R.reference.decay_rate, R.reference.window);
   add_stage(R, "lbm_reference", sw);
   sw = Stopwatch();
   for (double factor : sp.linearity_factors) {
@@ -212,6 +221,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     LinearityCheck c;
     c.i = i;
     c.steps = s.steps;
+    c.error_estimate = s.error_estimate;
     const double scale = i / R.i_ref;
     c.total_ratio = s.total[2] / (scale * R.reference.total[2]);
     std::size_t worst = 0;

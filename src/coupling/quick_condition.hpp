@@ -29,6 +29,14 @@ namespace qs::coupling {
 //     slice lines meet 1-5 % below it (five packings) (the bulk carries more than its share of the drop).
 enum class SampleTop { mean_surface, highest_grain };
 
+inline lbm::SteadyOptions quick_steady_options() {
+  lbm::SteadyOptions o;
+  o.max_steps = 100000;
+  o.rule = lbm::StopRule::extrapolated;
+  o.tolerance = 1e-4;
+  return o;
+}
+
 struct QuickSpec {
   // DEM
   dem::Grains grains;  // at rest on the floor (deposited, or read from a file)
@@ -44,13 +52,19 @@ struct QuickSpec {
   int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
   lbm::SchemeChoice schemes;
   lbm::CollisionParams params;
-  lbm::SteadyOptions steady;
+  // The reference solve stops when the extrapolated distance to the steady state of the total
+  // force and of every grain's force is below 1e-4, and of the flux below 10x that unless
+  // velocity_tolerance says otherwise (the flux only enters the Reynolds number and the
+  // permeability it reports) (lbm/steady.hpp; issue 14).
+  lbm::SteadyOptions steady = quick_steady_options();
   // Ramp
   double i_max = 1.5;
   int i_steps = 31;                   // gradients 0, i_max/(n-1), ..., i_max
   double i_ref = 0;                   // LBM reference gradient; 0: automatic (see below)
   double reference_density_variation = 2e-3;  // automatic i_ref: 3 G_lu n_slab (the largest
-                                      // lattice density change the drive can build) equals this
+                                      // lattice density change the drive can build) equals this,
+                                      // times (nu_lu / nu_lu(tau = 1))^2 below tau = 1: the
+                                      // lattice Reynolds and Mach numbers of tau = 1, not above
   std::vector<double> linearity_factors{4, 16};  // extra LBM solves at these multiples of i_ref
   bool recompute_forces = false;
   double motion_threshold = 0.1;      // displacement that counts as motion, fraction of d_min
@@ -86,6 +100,7 @@ struct LinearityCheck {
   double max_grain_deviation = 0;  // max |F_z,k(i) - (i/i_ref) F_z,k(i_ref)| / W'_k over grains
   double reynolds = 0;
   long steps = 0;
+  double error_estimate = 0;     // the solve's extrapolated distance to its steady state
 };
 
 // Terzaghi's balance is local: a layer goes quick when the hydraulic gradient across it reaches

@@ -45,6 +45,11 @@ double mean_force(const std::vector<V3>& f) {
 // Below this share of the tolerance, one window's change cannot add up to the tolerance unless
 // the decay per window is slower than 0.999: converged even where round-off hides the decay.
 constexpr double kFloor = 1e-3;
+constexpr double kSteadyRatio = 0.1;
+// The extrapolated rule stops at half the tolerance: on the paper scene the true distance was up
+// to 1.45 x the estimate at tau = 0.7 (0.95-1.02 x at 0.8-1), the ratio still creeping up within
+// the band above (validation/steady_study.py).
+constexpr double kSafety = 2.0;
 }  // namespace
 
 std::vector<V3> SteadyMonitor::with_offset(const std::vector<ObjectForce>& f) const {
@@ -62,7 +67,7 @@ void SteadyMonitor::start(const V3& velocity_sum, const std::vector<ObjectForce>
   f_prev_ = with_offset(forces);
   df_prev_.clear();
   du_prev_ = {};
-  ratio_prev_ = std::numeric_limits<double>::quiet_NaN();
+  ratios_.fill(std::numeric_limits<double>::quiet_NaN());
   tail_ = std::numeric_limits<double>::infinity();
   windows_ = 0;
   r_ = SteadyReport{};
@@ -98,10 +103,21 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
     const double qu = nu_prev > 0 ? norm3(du) / nu_prev : (norm3(du) > 0 ? INFINITY : 0.0);
     q = std::max(qf, qu);
   }
-  // r: the larger of the last two ratios (one window's ratio can dip while a slower mode takes over).
-  const double r = std::isnan(ratio_prev_) || std::isnan(q) ? std::numeric_limits<double>::quiet_NaN()
-                                                             : std::max(q, ratio_prev_);
-  ratio_prev_ = q;
+  // r: the largest of the last three ratios (one window's ratio can dip while a slower mode takes
+  // over). Geometric: the three agree to a tenth of 1 - r, i.e. r/(1-r) is known to ~10 %. While a
+  // slower mode takes over, the ratio climbs window after window (0.2 -> 0.97 over 20 windows on
+  // the paper scene at tau = 0.55) and an estimate from it falls short of the true distance; and a
+  // fast first transient gives small ratios that agree for two windows before the slower mode
+  // shows (a 20-layer bed at tau 1: 0.06 twice, then 0.7): three windows catch it.
+  ratios_[0] = ratios_[1];
+  ratios_[1] = ratios_[2];
+  ratios_[2] = q;
+  const double qmax = std::max({ratios_[0], ratios_[1], ratios_[2]});
+  const double qmin = std::min({ratios_[0], ratios_[1], ratios_[2]});
+  const bool seen = !std::isnan(ratios_[0]) && !std::isnan(ratios_[1]) && !std::isnan(ratios_[2]);
+  const double r = seen ? qmax : (!std::isnan(ratios_[1]) && !std::isnan(q) ? std::max(ratios_[1], q)
+                                                                            : std::numeric_limits<double>::quiet_NaN());
+  r_.geometric = seen && r < 1 && qmax - qmin <= kSteadyRatio * (1 - r);
   r_.decay_rate = r;
   tail_ = (!std::isnan(r) && r < 1) ? r / (1 - r) : std::numeric_limits<double>::infinity();
 
@@ -127,8 +143,11 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   f_prev_ = f;
   df_prev_ = std::move(df);
   if (o_.rule == StopRule::window) return r_.residual < o_.tolerance;
-  if (windows_ >= 3 && r_.error_estimate < o_.tolerance) return true;
-  return windows_ >= 2 && c_max < kFloor * o_.tolerance;
+  const double tol_u = o_.velocity_tolerance > 0 ? o_.velocity_tolerance : o_.tolerance;
+  if (r_.geometric && kSafety * std::max(r_.total_force_error, r_.object_force_error) < o_.tolerance &&
+      kSafety * r_.velocity_error < tol_u)
+    return true;
+  return windows_ >= 2 && std::max(c_total, c_object) < kFloor * o_.tolerance && c_velocity < kFloor * tol_u;
 }
 
 std::vector<V3> SteadyMonitor::extrapolated_forces() const {

@@ -7,7 +7,7 @@
 //
 // Stokes flow is a linear fixed-point iteration: once the fast transients are gone, the change
 // per window decays geometrically, delta_n = r delta_{n-1}, and what is still to come is the tail
-// of a geometric series, delta_n r/(1 - r). The estimate uses r = the largest of the last two
+// of a geometric series, delta_n r/(1 - r). The estimate uses r = the largest of the last three
 // observed ratios of the windowed changes (forces of every object and the velocity sum), and is
 // applied to the total force, to every object's force and to the velocity sum.
 //
@@ -15,9 +15,14 @@
 //   window:       residual < tolerance (the rule before issue 14). What is left is about
 //                 tolerance r/(1-r): ~10 tolerance at r = 0.9 per window.
 //   extrapolated: the estimated distance to steady state of the total force, of the worst object's
-//                 force (over the mean |F| of the objects) and of the velocity sum is below
-//                 tolerance (each relative), with a decay seen (r < 1) in three windows running.
-//                 tests/unit/lbm/test_steady.cpp checks that the estimate bounds the true error.
+//                 force (over the mean |F| of the objects) and of the velocity sum is below half
+//                 the tolerance (each relative; the velocity sum's own velocity_tolerance when set),
+//                 once the decay is geometric: the last three ratios agree to 0.1 (1 - r) (while
+//                 a slower mode takes over, the ratio climbs and the estimate falls short; the
+//                 factor 2 covers what the band lets through: up to 1.45 x on the paper scene). Also converged when one window's change is below 1e-3
+//                 tolerance (round-off hides the decay; the tail could reach the tolerance only
+//                 at r > 0.999). tests/unit/lbm/test_steady.cpp checks that the estimate bounds
+//                 the true error to a reference.
 #include <array>
 #include <functional>
 #include <limits>
@@ -35,6 +40,9 @@ struct SteadyOptions {
   long check_every = 0;  // 0: automatic (twice the longest box edge, at least 50)
   long min_steps = 0;    // never stop before this
   StopRule rule = StopRule::window;
+  // The extrapolated rule's tolerance for the velocity sum; 0: `tolerance`. (The quick condition
+  // needs its forces to 1e-4 and reports the flux only in the Reynolds number and permeability.)
+  double velocity_tolerance = 0;
   // Per entry of object_forces (objects, then walls): added to the force before the relative
   // measures (a caller that reports F + G V_i per grain gives G V_i). Empty: none.
   std::vector<std::array<double, 3>> force_offset;
@@ -50,6 +58,7 @@ struct SteadyReport {
   // force (|F_k,inf - F_k| / mean_k |F_k|) and of the velocity sum; error_estimate = the largest.
   // Infinite while no decay has been seen (fewer than three windows, or r >= 1).
   long window = 0;
+  bool geometric = false;  // the decay ratio has settled (see the extrapolated rule)
   double decay_rate = std::numeric_limits<double>::quiet_NaN();
   double error_estimate = std::numeric_limits<double>::infinity();
   double total_force_error = std::numeric_limits<double>::infinity();
@@ -79,7 +88,8 @@ class SteadyMonitor {
   SteadyReport r_;
   std::array<double, 3> u_prev_{}, du_prev_{};
   std::vector<std::array<double, 3>> f_prev_, df_prev_;
-  double ratio_prev_ = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 3> ratios_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                                std::numeric_limits<double>::quiet_NaN()};  // the last three window ratios
   double tail_ = std::numeric_limits<double>::infinity();  // r/(1-r), inf while unknown
   int windows_ = 0;
 };

@@ -26,6 +26,17 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   s.sample_top = r.choice("sample.top", {"mean_surface", "highest_grain"}, s.sample_top);
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
+  // TRT with halfway bounce-back: the steady state does not depend on tau at a fixed Lambda, so
+  // tau is chosen for the reference solve's convergence (issue 14, validation/steady_study.py, the
+  // paper scene at 8 nodes per d_min against its tau = 1 solve to a residual of 1e-10: steps until
+  // every grain's force stays within 1e-4 of the mean grain force: tau 1 17 018, 0.9 13 666,
+  // 0.8 10 780, 0.7 10 364, 0.6 20 776; the stop rule stops at 18 802 (tau 1) and 12 138 (0.8).
+  // Below 0.7 a staggered mode (u_z alternating layer by layer) decays more slowly as nu falls).
+  // The grains' forces move by < 3e-5 of the mean grain force, the total by < 1e-6 (0.8 against 1);
+  // the flux by 3e-4 (the lattice density varies less: the drive scales with nu^2, quick_condition.cpp).
+  // The other schemes' walls move with tau: they keep tau = 1.
+  if (!r.has("lattice.tau") && s.lattice.collision == "trt" && s.lattice.solid_boundary == "halfway_bounce_back")
+    s.lattice.tau = kQuickTau;
   if (s.lattice.accuracy.nodes_packing > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes_packing;
   s.nodes_per_d_min = r.number("lattice.nodes_per_d_min", s.nodes_per_d_min, "", Range::closed(2, 1000));
   s.i_max = r.number("gradient.max", s.i_max, "", Range::positive());
@@ -34,9 +45,13 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   if (r.has("gradient.linearity")) s.linearity = r.numbers("gradient.linearity", "x reference", Range::positive());
   s.recompute_forces = r.boolean("gradient.recompute_forces", s.recompute_forces);
   s.flow.max_steps = r.integer("flow.max_steps", 100000, Range::closed(1, 1e12));
-  // 1e-5 per window leaves ~1e-4 of the force to come (the window is ~0.1 of the slowest decay time):
-  // far below the 1 % gates, and a third fewer steps than 1e-6.
-  s.flow.tolerance = r.number("flow.tolerance", 1e-5, "", Range::positive());
+  // The reference solve stops when the extrapolated distance to the steady state (the change per
+  // window times r/(1 - r), r its decay per window; lbm/steady.hpp) of the total force and of every
+  // grain's force is below flow.tolerance, relative (a grain's against the mean grain force), and
+  // of the flux below 10x that. Until issue 14 it was the change of the total force and flux in one
+  // window below 1e-5, which left ~1e-6 of the total force but 2.5e-3 of the worst grain's force
+  // (paper scene, 8 nodes per d_min, tau 1; validation/steady_study.py).
+  s.flow.tolerance = r.number("flow.tolerance", 1e-4, "", Range::positive());
   s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9));
   s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000)));
   s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive());

@@ -47,6 +47,9 @@ struct QuickScene {
   int bisection_steps = 4;        // onset.bisection_steps
 };
 
+// lattice.tau when the scene gives none, for TRT with halfway bounce-back (quick_scene.cpp).
+inline constexpr double kQuickTau = 0.8;
+
 QuickScene read_quick_scene(const Reader& r, const SchemeNames& names);
 
 }  // namespace qs::scene

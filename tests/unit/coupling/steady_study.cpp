@@ -12,21 +12,30 @@
 // momentum exchange + G V_k, V_k its solid cells) and the flux q = nu sum u_z / (G cells): with
 // TRT and a fixed Lambda these do not depend on tau, so runs at different tau compare directly.
 //
-//   ref_out=FILE  solve until the window residual is below residual=1e-10, write f_k and q.
-//   ref=FILE      errors against that reference every `every` steps:
-//                   total = |sum f - sum f_ref| / |sum f_ref|
-//                   worst = max_k |f_k - f_ref,k| / mean_k |f_ref,k|      (vector norms)
-//                   flux  = |q - q_ref| / |q_ref|
-//                 and, after every window, lbm::SteadyMonitor's residual, decay rate and
-//                 extrapolated distance to steady state, and the errors of its extrapolated
-//                 (Aitken) forces. Stops once total and worst are below until=1e-6, flux below
-//                 until_flux (default: until; keep it above the tau-dependence of q), and
-//                 both stop rules (window: residual < old_tol; extrapolated: estimate < new_tol)
-//                 have fired, or at max_steps.
-// Other keys: tau=1, start=rest|darcy (uniform initial velocity: the Kozeny-Carman estimate
-// k = d32^2 n^3 / (180 (1 - n)^2), interstitial k G / (nu n), times darcy_factor=1),
-// keep_re=0|1 (paper: the drive times (nu / nu(tau = 1))^2, the Reynolds number of tau = 1),
-// window=0 (steps per monitor window; 0: run_to_steady's automatic), trace=FILE, summary=FILE.
+// Every run samples the forces every `every`=10 steps (landing on every window's end) and feeds
+// lbm::SteadyMonitor after every window (window=0: run_to_steady's automatic, twice the longest edge):
+//   ref_out=FILE   stop when the window residual is below residual=1e-10 (and the monitor's
+//                  estimate below ref_estimate, default no bound); write f_k and q to FILE.
+//   ref=FILE       compare with that reference at every sample:
+//                    total = |sum f - sum f_ref| / |sum f_ref|
+//                    worst = max_k |f_k - f_ref,k| / mean_k |f_ref,k|      (vector norms)
+//                    flux  = |q - q_ref| / |q_ref|
+//                  and stop once total and worst are below until=1e-6, flux below until_flux
+//                  (default: until) and both stop rules (window: residual < old_tol=1e-5;
+//                  extrapolated: estimate < new_tol=1e-4) have fired.
+//   residual=R     (without ref_out) stop once the window residual is below R and both rules fired.
+//   record=FILE    the samples (kind 0) and the monitor's extrapolated (Aitken) forces at every
+//                  window end (kind 1), binary: int64 step, kind, n; double q; double f[n][3];
+//                  validation/steady_study.py reads it (record_steps: up to this step only).
+//   trace=FILE     per window: residual, decay, the estimates, the errors (with ref), geometric.
+//   summary=FILE   the steps at which the rules fired and, with ref, the steps to 1e-4.
+//   fields_out=FILE  rho and u of every fluid node at the end (int32 i, j, k; double rho, u[3]).
+// Other keys: max_steps=200000, tau=1, start=rest|darcy (uniform initial velocity: the
+// Kozeny-Carman estimate k = d32^2 n^3 / (180 (1 - n)^2), interstitial k G / (nu n), times
+// darcy_factor=1), keep_re=0|1 (paper: the drive times (nu / nu(tau = 1))^2, the Reynolds number
+// of tau = 1, as run_quick_condition's automatic reference gradient does), rescale=N with
+// rescale_every=S (sc: after each of the first N spans of S steps, default the window, scale the
+// deviation from rest so that the total force matches the periodic force balance G x fluid nodes).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -264,7 +273,7 @@ int main(int argc, char** argv) {
     const long record_steps = long(a.num("record_steps", 1e12));
     const double until = a.num("until", 1e-6), until_flux = a.num("until_flux", until), old_tol = a.num("old_tol", 1e-5);
     std::ofstream trace(a.get("trace", "trace.csv"));
-    trace << "step,residual,decay,est_total,est_object,est_velocity,est,total,worst,flux,x_total,x_worst,x_flux\n";
+    trace << "step,residual,decay,est_total,est_object,est_velocity,est,total,worst,flux,x_total,x_worst,x_flux,geometric\n";
     std::ofstream rec;
     if (a.kv.count("record")) rec.open(a.get("record", ""), std::ios::binary);
     auto record = [&](long step, long kind, const State& st) {  // int64 step, kind, n; double q, f[n][3]
@@ -309,9 +318,9 @@ int main(int argc, char** argv) {
       x.q = c.nu * mon.extrapolated_velocity_sum()[2] / (c.G * double(c.t->cells()));
       record(done, 1, x);
       const Errors xe = ref.f.empty() ? Errors{} : compare(x, ref);
-      trace << fmt::format("{},{:.6e},{:.6f},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", done,
+      trace << fmt::format("{},{:.6e},{:.6f},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:d}\n", done,
                            r.residual, r.decay_rate, r.total_force_error, r.object_force_error, r.velocity_error,
-                           r.error_estimate, e.total, e.worst, e.flux, xe.total, xe.worst, xe.flux);
+                           r.error_estimate, e.total, e.worst, e.flux, xe.total, xe.worst, xe.flux, int(r.geometric));
       trace.flush();
       if (old_stop < 0 && r.residual < old_tol) {
         old_stop = done;
@@ -331,6 +340,17 @@ int main(int argc, char** argv) {
       if (!ref_mode && !ref.f.empty() && e.fw() < until && e.flux < until_flux && old_stop >= 0 && new_stop >= 0) break;
     }
     const auto& rf = mon.report();
+    if (a.kv.count("fields_out")) {  // i j k rho ux uy uz per fluid node, binary: int32 x 3, double x 4
+      std::vector<double> rho, u;
+      c.s->fields(rho, u);
+      std::ofstream fo(a.get("fields_out", ""), std::ios::binary);
+      for (std::size_t n = 0; n < rho.size(); ++n) {
+        const auto& x = c.t->coord(n);
+        fo.write(reinterpret_cast<const char*>(x.data()), 3 * sizeof(int32_t));
+        const double v[4] = {rho[n], u[3 * n], u[3 * n + 1], u[3 * n + 2]};
+        fo.write(reinterpret_cast<const char*>(v), sizeof v);
+      }
+    }
     if (ref_mode) {
       write_state(a.get("ref_out", ""), c.state(), done, rf.residual);
       fmt::print("reference: {} steps, residual {:.3e}, decay {:.6f} per window, estimate {:.3e}\n", done, rf.residual,
@@ -345,18 +365,18 @@ int main(int argc, char** argv) {
       return last + 1 < v.size() ? v[last + 1].first : -1L;
     };
     std::ofstream sum(a.get("summary", "summary.json"));
+    const auto jn = [](double x) { return std::isfinite(x) ? fmt::format("{:.4e}", x) : std::string("null"); };
     sum << "{\n" << fmt::format("  \"case\": \"{}\", \"tau\": {}, \"start\": \"{}\", \"nu\": {:.8g}, \"G\": {:.8g}, \"window\": {},\n",
                                 a.get("case", "paper"), tau, start, c.nu, c.G, window);
-    sum << fmt::format("  \"steps_run\": {}, \"final_residual\": {:.4e}, \"final_estimate\": {:.4e},\n", done, rf.residual,
-                       rf.error_estimate);
+    sum << fmt::format("  \"steps_run\": {}, \"final_residual\": {}, \"final_estimate\": {},\n", done, jn(rf.residual),
+                       jn(rf.error_estimate));
     if (!samples.empty())
       sum << fmt::format("  \"steps_fw_1e-04\": {}, \"steps_flux_1e-04\": {}, \"final_fw\": {:.4e}, \"final_flux\": {:.4e},\n",
                          steps_to(samples, 1e-4, false), steps_to(samples, 1e-4, true), e.fw(), e.flux);
-    sum << fmt::format("  \"old_tol\": {:.1e}, \"old_stop\": {}, \"old_fw\": {:.4e}, \"old_estimate\": {:.4e},\n", old_tol,
-                       old_stop, e_old.fw(), rep_old.error_estimate);
-    sum << fmt::format("  \"new_tol\": {:.1e}, \"new_stop\": {}, \"new_fw\": {:.4e}, \"new_estimate\": {:.4e}, "
-                       "\"new_decay\": {:.6f}\n}}\n",
-                       so.tolerance, new_stop, e_new.fw(), rep_new.error_estimate, rep_new.decay_rate);
+    sum << fmt::format("  \"old_tol\": {:.1e}, \"old_stop\": {}, \"old_fw\": {}, \"old_estimate\": {},\n", old_tol,
+                       old_stop, jn(e_old.fw()), jn(rep_old.error_estimate));
+    sum << fmt::format("  \"new_tol\": {:.1e}, \"new_stop\": {}, \"new_fw\": {}, \"new_estimate\": {}, \"new_decay\": {}\n}}\n",
+                       so.tolerance, new_stop, jn(e_new.fw()), jn(rep_new.error_estimate), jn(rep_new.decay_rate));
     fmt::print("{} steps run; old rule at {}, new rule at {} (estimate {:.2e})", done, old_stop, new_stop, rep_new.error_estimate);
     if (!samples.empty())
       fmt::print("; to 1e-4: fw {} flux {}; error at the old stop {:.2e}, at the new {:.2e}", steps_to(samples, 1e-4, false),
