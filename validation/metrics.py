@@ -391,8 +391,13 @@ def homogeneous_sample_checks(result, forces, args):
                                float(args["tol_slice_classical"]), args.get("slice_classical_why", "")))
     if "tol_detectors" in args:
         det = [result["critical_gradient"], result["critical_gradient_zero_crossing"], result["critical_gradient_motion"]]
-        checks.append(_chk("detectors (intersection, zero crossing, motion): max/min", max(det), min(det),
-                           float(args["tol_detectors"]), args.get("detectors_why", "")))
+        if None in det:  # null motion: the ramp never reached onset, so the detectors cannot agree
+            checks.append(_chk("detectors (intersection, zero crossing, motion): max/min (motion null: no onset "
+                               "up to gradient.max)", float("inf"), 1.0, float(args["tol_detectors"]),
+                               args.get("detectors_why", "")))
+        else:
+            checks.append(_chk("detectors (intersection, zero crossing, motion): max/min", max(det), min(det),
+                               float(args["tol_detectors"]), args.get("detectors_why", "")))
     if "tol_bulk_uniform" in args:
         top = max(float(g["z"]) + float(g["d"]) / 2 for g in forces)
         ratio = [float(g["fz_over_weight"]) for g in forces

@@ -32,9 +32,9 @@ StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem
   s.simulated_s = sim.time() - t0;
   s.memory_mib = peak_memory_mib();
   progress.line("{}: {} after {} steps ({:.4g} s simulated, {:.3g} s wall), unbalanced {:.3g}, kinetic {:.3g}", name,
-                s.relax.converged ? "converged" : "NOT converged", s.relax.steps, s.simulated_s, s.wall_s,
+                s.relax.converged ? "converged" : s.relax.creeping ? "CREEPING, stopped" : "NOT converged", s.relax.steps, s.simulated_s, s.wall_s,
                 s.relax.final.unbalanced_force_ratio, s.relax.final.kinetic_ratio);
-  if (!s.relax.converged)
+  if (!s.relax.converged && !s.relax.creeping)
     Progress::warn("{}: equilibrium not reached in relax.max_steps = {}; results are of an unsettled sample", name,
                    c.max_steps);
   return s;
@@ -79,11 +79,26 @@ Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, c
   so.gravity = gravity;
   Deposition d{dem::Simulation(place(grains, diameters, box), dem::Box{box.lx, box.ly}, law, so), {}};
   if (on_placed) on_placed(d.sim);
-  const dem::RelaxCriteria crit = relax_criteria(relax);
+  dem::RelaxCriteria crit = relax_criteria(relax);
+  crit.detect_creep = true;
+  // A creeping deposition would run to relax.max_steps and leave a sample that still slides.
+  const auto refuse_creep = [&](const StageReport& s, double mu) {
+    if (!s.relax.creeping) return;
+    throw InputError(fmt::format(
+        "{}: the grains creep at friction {:g}: stopped after {:.3g} s simulated, their forces balanced (unbalanced < "
+        "{:g} at most checks) while over the last {:g} contact durations the kinetic energy fell only to {:.2g} of its "
+        "value (a settling packing loses decades); the contact law contact.scheme = \"{}\" holds no grain at rest on "
+        "a slope at this friction: use contact.scheme = \"spring\" (a tangential spring), or "
+        "contact.deposition_friction = 0 (a dense sample)",
+        s.name, mu, s.simulated_s, crit.unbalanced_force_ratio, 4 * dem::kCreepContactTimes, s.relax.creep_kinetic_decay,
+        contact.scheme));
+  };
   d.stages.push_back(relax_stage(d.sim, "deposition", crit, progress));
+  refuse_creep(d.stages.back(), contact.deposition_friction);
   if (contact.friction != contact.deposition_friction) {
     d.sim.set_friction(contact.friction);
     d.stages.push_back(relax_stage(d.sim, "relax_with_friction", crit, progress));
+    refuse_creep(d.stages.back(), contact.friction);
   }
   return d;
 }

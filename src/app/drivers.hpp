@@ -16,6 +16,9 @@ struct RunOptions {
   std::string scene_name;
   std::string scene_path;
   bool quiet = false;
+  double max_memory_gib = 0;  // --max-memory; 0: the memory the system reports available
+  bool dry_run = false;       // --dry-run: print the lattice, its memory, steps and time; run nothing
+  bool resume = false;        // --resume: continue from out_dir's checkpoint (app/checkpoint.hpp)
 };
 
 // One of a run's CSV files as data: its header and its rows (every value a double; integer

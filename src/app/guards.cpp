@@ -1,6 +1,8 @@
 #include "app/guards.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -77,6 +79,102 @@ void refuse_no_fluid_path(const std::string& scene, const std::vector<int32_t>& 
       "the resolution (geometry.nodes_per_d_min / nodes_per_diameter): a staircase surface closes throats narrower "
       "than about one node",
       scene, ax, where, ax, pos, p.tightest_layer, p.tightest_fluid, p.layer_cells));
+}
+
+void refuse_implausible_grain_size(const scene::Reader& scene, double d_min, double d_max, const std::string& key_min,
+                                   const std::string& key_max) {
+  constexpr double kFinest = 1e-6, kCoarsest = 0.1;  // m
+  if (d_min >= kFinest && d_max <= kCoarsest) return;
+  const bool coarse = d_max > kCoarsest;
+  const double d = coarse ? d_max : d_min;
+  scene.fail(coarse ? key_max : key_min, fmt::format("a grain of {:g} m is outside the {:g}-{:g} m that this model of sand takes (clay is "
+                              "finer, boulders coarser): are the lengths in metres? (a 0.5 mm grain is 0.0005, and "
+                              "box sizes in metres too)",
+                              d, kFinest, kCoarsest));
+}
+
+LatticePlan plan_lattice(const geometry::Grid& g, double solid_volume, double solid_area, const std::array<bool, 3>& walls,
+                         const std::string& precision) {
+  LatticePlan p;
+  p.grid = g;
+  const double dx = g.dx, cells = double(g.cells());
+  p.fluid_nodes = std::max(0.0, cells - solid_volume / (dx * dx * dx));
+  // A face-aligned wall is crossed by 5 directions per node (the axis and 4 diagonals).
+  const double nx = g.nx, ny = g.ny, nz = g.nz;
+  const double wall_area = 2 * (walls[0] * ny * nz + walls[1] * nx * nz + walls[2] * nx * ny);
+  p.links = lbm::kLinksPerArea * solid_area / (dx * dx) + 5 * wall_area;
+  p.bytes = lbm::estimate_solver_bytes(g.cells(), std::size_t(p.fluid_nodes), std::size_t(p.links),
+                                       precision == "float" ? 4 : 8);
+  return p;
+}
+
+double memory_limit_bytes(double max_memory_gib) {
+  if (max_memory_gib > 0) return max_memory_gib * 1024 * 1024 * 1024;
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  std::string unit;
+  while (in >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return 0;
+}
+
+void refuse_oversize_lattice(const std::string& scene, const LatticePlan& p, double limit_bytes, const std::string& key,
+                             double resolution) {
+  if (!(limit_bytes > 0) || double(p.bytes) <= limit_bytes) return;
+  const double gib = 1024.0 * 1024 * 1024;
+  const double fits = resolution * std::cbrt(limit_bytes / double(p.bytes));
+  throw InputError(fmt::format(
+      "{}: the lattice {} x {} x {} ({:.3g} fluid nodes) needs about {:.1f} GiB, more than the {:.1f} GiB this run may "
+      "use (the memory available, or --max-memory): lower {} = {:g} to at most {:.3g} (memory grows as its cube)",
+      scene, p.grid.nx, p.grid.ny, p.grid.nz, p.fluid_nodes, double(p.bytes) / gib, limit_bytes / gib, key, resolution,
+      std::floor(fits * 10) / 10));
+}
+
+double trial_sweep_rate(const lbm::SchemeChoice& schemes, const lbm::CollisionParams& params) {
+  lbm::DomainSpec d;
+  d.nx = d.ny = d.nz = 48;
+  d.n_objects = 1;
+  d.solid.assign(d.nx * d.ny * d.nz, -1);
+  for (int k = 0; k < d.nz; ++k)
+    for (int j = 0; j < d.ny; ++j)
+      for (int i = 0; i < d.nx; ++i) {
+        const double x = i + 0.5 - 24, y = j + 0.5 - 24, z = k + 0.5 - 24;
+        if (x * x + y * y + z * z < 16 * 16) d.solid[i + 48 * (j + 48 * k)] = 0;
+      }
+  const lbm::Topology topo(d);
+  lbm::SchemeChoice sc = schemes;
+  sc.pressure = "zou_he";
+  const auto solver = lbm::make_solver(topo, sc, params);
+  solver->set_body_force({0, 0, 1e-6});
+  solver->step(3);  // first touch
+  // the median of five 10-step sweeps: a machine shared with other work slows some of them
+  std::vector<double> rate;
+  for (int r = 0; r < 5; ++r) {
+    Stopwatch sw;
+    solver->step(10);
+    rate.push_back(double(topo.size()) * 10 / std::max(1e-9, sw.seconds()));
+  }
+  std::nth_element(rate.begin(), rate.begin() + 2, rate.end());
+  return rate[2];
+}
+
+double estimate_steady_steps(double length_lu, double diffusivity_lu, double tol) {
+  return length_lu * length_lu / (M_PI * M_PI * diffusivity_lu) * std::log(1 / tol);
+}
+
+void print_dry_run(const std::string& scene, const LatticePlan& p, double limit_bytes, double steps, double rate,
+                   const std::vector<std::string>& extra) {
+  const double gib = 1024.0 * 1024 * 1024;
+  fmt::print("{}: dry run (nothing is run)\n", scene);
+  fmt::print("  lattice {} x {} x {}, dx = {:.4g} m: {:.4g} cells, about {:.4g} fluid nodes, {:.3g} links\n", p.grid.nx,
+             p.grid.ny, p.grid.nz, p.grid.dx, double(p.grid.cells()), p.fluid_nodes, p.links);
+  fmt::print("  memory about {:.3g} GiB (lattice); limit {}\n", double(p.bytes) / gib,
+             limit_bytes > 0 ? fmt::format("{:.3g} GiB", limit_bytes / gib) : std::string("unknown"));
+  fmt::print("  LBM steps to the steady state about {:.3g} (the slowest diffusive mode)\n", steps);
+  fmt::print("  time about {:.3g} s at {:.3g} M fluid-node updates/s (a 48^3 trial sweep of this build)\n",
+             steps * p.fluid_nodes / rate, rate / 1e6);
+  for (const auto& e : extra) fmt::print("  {}\n", e);
 }
 
 }  // namespace qs::app

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "geometry/grid.hpp"
+#include "lbm/solver.hpp"
+#include "scene/reader.hpp"
 
 namespace qs::app {
 
@@ -51,5 +53,47 @@ void refuse_zero_drive(const std::string& scene, double drive_si, const std::str
 // The message names the closed layer, its position in m, and the keys to change.
 void refuse_no_fluid_path(const std::string& scene, const std::vector<int32_t>& solid, const geometry::Grid& g,
                           const std::array<bool, 3>& periodic, int axis = 2);
+
+// Throws InputError (exit 2) for grain diameters outside 1 um - 0.1 m: below, surface forces this
+// model lacks rule the grains (clay, fine silt); above, boulders. Most often lengths typed in
+// millimetres: the message names the key and asks.
+// The lattice a run will build, counted before anything is allocated (lbm::estimate_solver_bytes):
+// fluid nodes = cells minus the grains' volume, links from the grains' area and the walls'.
+struct LatticePlan {
+  geometry::Grid grid;
+  double fluid_nodes = 0, links = 0;
+  std::size_t bytes = 0;
+};
+// solid_volume (m^3), solid_area (m^2): the grains'; walls: per axis, whether its two faces are walls.
+LatticePlan plan_lattice(const geometry::Grid& g, double solid_volume, double solid_area, const std::array<bool, 3>& walls,
+                         const std::string& precision);
+
+// The memory a run may use: --max-memory (GiB) when > 0, else the memory the system reports
+// available (MemAvailable of /proc/meminfo; 0 where unknown: no limit).
+double memory_limit_bytes(double max_memory_gib);
+
+// Throws InputError (exit 2) when the plan needs more than the limit: names the size, the limit
+// and the resolution key, with the value that fits (memory grows as the cube of the resolution).
+void refuse_oversize_lattice(const std::string& scene, const LatticePlan& p, double limit_bytes, const std::string& key,
+                             double resolution);
+
+// Fluid-node updates per second of this build on this machine: a 48^3 lattice with a sphere, the
+// median of five 10-step sweeps (a dry run's time estimate; the small lattice is partly
+// cache-resident, so on lattices far larger than the cache the estimate errs fast).
+double trial_sweep_rate(const lbm::SchemeChoice& schemes, const lbm::CollisionParams& params);
+
+// LBM steps to a steady state within tol (relative): the slowest mode of the drive decays as
+// exp(-pi^2 D t / L^2), D = nu across a channel or pore of width L, or c_s^2 k / (nu n) for the
+// pressure across a porous slab of length L between pressure faces (k its permeability).
+double estimate_steady_steps(double length_lu, double diffusivity_lu, double tol);
+
+// --dry-run's report on stdout: the lattice, its memory against the limit, the steps and the time
+// at the trial sweep's rate. extra: lines the driver adds (what is not estimated).
+void print_dry_run(const std::string& scene, const LatticePlan& p, double limit_bytes, double steps, double rate,
+                   const std::vector<std::string>& extra);
+
+// key_min/key_max: the keys named for a too fine / too coarse grain.
+void refuse_implausible_grain_size(const scene::Reader& scene, double d_min, double d_max, const std::string& key_min,
+                                   const std::string& key_max);
 
 }  // namespace qs::app

@@ -7,6 +7,7 @@
 
 #include "app/drivers.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"quicksand: DEM-LBM prediction of the quick condition (boiling onset) in sands"};
@@ -21,6 +22,13 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_option("--set", sets, "override a scene value, key=value (repeatable), e.g. lattice.tau=0.8");
   run->add_flag("--quiet", quiet, "no progress lines (warnings and errors still print)");
+  double max_memory = 0;
+  bool dry_run = false;
+  run->add_option("--max-memory", max_memory, "GiB the lattice may take (default: the memory available)")
+      ->check(CLI::PositiveNumber);
+  bool resume = false;
+  run->add_flag("--resume", resume, "continue an interrupted quick condition from the checkpoint in --out");
+  run->add_flag("--dry-run", dry_run, "print the lattice, its memory and the estimated steps and time; run nothing");
   auto* schemes = app.add_subcommand("schemes", "list the registered collision operators and boundary schemes");
 
   try {
@@ -34,14 +42,21 @@ int main(int argc, char** argv) {
       qs::app::print_schemes();
       return 0;
     }
+    qs::install_interrupt_handlers();
     auto reader = qs::scene::Reader::from_file(scene_path);
     for (const auto& s : sets) reader.apply_override(s);
     qs::app::RunOptions opt;
     opt.out_dir = out_dir;  // empty: out/<scene name>
     opt.quiet = quiet;
+    opt.max_memory_gib = max_memory;
+    opt.dry_run = dry_run;
+    opt.resume = resume;
     opt.scene_path = scene_path;
     qs::app::run_scene(reader, opt);
     return 0;
+  } catch (const qs::Interrupted& e) {
+    std::fprintf(stderr, "%s: result.json holds what was done (\"complete\": false)\n", e.what());
+    return 128 + e.signal();
   } catch (const qs::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

@@ -19,6 +19,7 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
   j["version"] = version();
   j["commit"] = commit();
   j["scene"] = opt.scene_path;
+  j["complete"] = true;  // false in the result an interrupted run leaves (run_scene.cpp)
   return j;
 }
 

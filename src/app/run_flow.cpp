@@ -104,6 +104,47 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
     char_length = dsum / double(rows.size());
   }
   const Units units = Units::from_dx_tau(grid.dx, sc.lattice.tau, sc.fluid.kinematic_viscosity, sc.fluid.density);
+
+  // ---- memory, before the domain is allocated; --dry-run stops here
+  double solid_volume = 0, solid_area = 0;
+  for (const auto& s : spheres) {
+    solid_volume += 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+    solid_area += 4 * M_PI * s.radius * s.radius;
+  }
+  const auto plan = plan_lattice(grid, solid_volume, solid_area, {fx == lbm::Face::wall, fy == lbm::Face::wall, false},
+                                 sc.lattice.precision);
+  const double limit = memory_limit_bytes(opt.max_memory_gib);
+  const bool channel = geo.type == "channel" || geo.type == "duct";
+  const std::string res_key = geo.type == "channel"        ? "geometry.nodes_per_width"
+                              : geo.type == "duct"         ? "geometry.nodes_per_side"
+                              : geo.type == "sphere_array" ? "geometry.nodes_per_diameter"
+                                                           : "geometry.nodes_per_d_min";
+  const double resolution = geo.type == "channel"        ? geo.nodes_per_width
+                            : geo.type == "duct"         ? geo.nodes_per_side
+                            : geo.type == "sphere_array" ? geo.nodes_per_diameter
+                                                         : geo.nodes_per_d_min;
+  if (opt.dry_run) {
+    // Pressure faces: the drop diffuses along z through the pores (k: the plane channel's W^2/12, a
+    // packing's Kozeny-Carman); a body force: momentum across the channel or the cell.
+    const double nu = units.nu_lu(), porosity = plan.fluid_nodes / double(grid.cells());
+    // (a duct's slowest mode decays twice as fast as a channel's: confined across x and y)
+    double L = geo.type == "packing" ? char_length / grid.dx : geo.type == "duct" ? grid.nx / std::sqrt(2.0) : grid.nx;
+    double D = nu;
+    if (fz == lbm::Face::pressure) {
+      const double d = char_length / grid.dx;
+      const double k = channel ? double(grid.nx * grid.nx) / 12
+                               : d * d * std::pow(porosity, 3) / (180 * (1 - porosity) * (1 - porosity));
+      L = grid.nz;
+      D = k / (3 * nu * porosity);
+    }
+    print_dry_run(sc.name, plan, limit, estimate_steady_steps(L, D, sc.run.tolerance),
+                  trial_sweep_rate({sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary,
+                                    sc.lattice.precision},
+                                   {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau}),
+                  {});
+    return {};
+  }
+  refuse_oversize_lattice(sc.name, plan, limit, res_key, resolution);
   const bool want_q = sc.lattice.solid_boundary != "halfway_bounce_back";
   lbm::DomainSpec domain = coupling::sphere_domain(spheres, grid, fx, fy, fz, want_q);
   if (fz == lbm::Face::pressure)

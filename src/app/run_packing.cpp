@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/deposition.hpp"
+#include "app/guards.hpp"
 #include "app/drivers.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -41,7 +42,15 @@ RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   Stopwatch total;
   const scene::PackingScene sc = scene::read_packing_scene(scene);
   if (!(sc.gravity.g > 0.0)) scene.fail("gravity.g", "must be > 0 for a deposition");
+  refuse_implausible_grain_size(scene, sc.grains.d_min, sc.grains.d_max, "grains.d_min", "grains.d_max");
   scene.finish();
+  if (opt.dry_run) {  // no lattice: nothing to plan beyond what the scene says
+    fmt::print("{}: dry run (nothing is run)\n  {} grains, {:g}-{:g} mm, box {:g} x {:g} mm; no lattice; the "
+               "deposition runs to equilibrium or relax.max_steps = {} DEM steps (not estimated)\n",
+               sc.name, sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
+               sc.relax.max_steps);
+    return {};
+  }
   Progress progress(opt.quiet);
   std::vector<Table> tables;
 

@@ -1,8 +1,10 @@
 // kind = "quick_condition": the paper's pipeline (coupling/quick_condition.hpp) with its files:
 // result.json, forces.csv, stress.csv, spheres.csv.
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
+#include "app/checkpoint.hpp"
 #include "app/deposition.hpp"
 #include "app/drivers.hpp"
 #include "app/guards.hpp"
@@ -10,12 +12,64 @@
 #include "core/error.hpp"
 #include "coupling/quick_condition.hpp"
 #include "dem/packing.hpp"
+#include "dem/psd.hpp"
 #include "io/json_out.hpp"
 #include "io/spheres_csv.hpp"
 #include "lbm/schemes.hpp"
 #include "scene/quick_scene.hpp"
 
 namespace qs::app {
+
+namespace {
+
+// The lattice before the grains are deposited (their diameters are drawn as the deposition will
+// draw them; a loose porosity bounds the height from above), refused when it cannot fit in memory;
+// true when --dry-run asked only for the plan (printed).
+bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRow>& rows, const RunOptions& opt) {
+  constexpr double kLoosePorosity = 0.45;  // above random loose packing (~0.44): the height an upper bound
+  std::vector<double> d;
+  double top = 0;
+  for (const auto& r : rows) {
+    d.push_back(r.d);
+    top = std::max(top, r.z + r.d / 2);
+  }
+  if (rows.empty())
+    d = dem::sample_diameters({sc.grains.d_min, sc.grains.d_max, sc.grains.beta_a, sc.grains.beta_b},
+                              std::size_t(sc.grains.count), sc.grains.seed);
+  if (d.empty()) return false;  // no grains: the pipeline refuses that with its own message
+  double volume = 0, area = 0, d2 = 0, d3 = 0;
+  for (double x : d) {
+    volume += M_PI * x * x * x / 6;
+    area += M_PI * x * x;
+    d2 += x * x;
+    d3 += x * x * x;
+  }
+  if (rows.empty()) top = volume / (sc.box.lx * sc.box.ly * (1 - kLoosePorosity));
+  const double d_min = *std::min_element(d.begin(), d.end());
+  const auto lat = coupling::bed_lattice(sc.box.lx, sc.box.ly, d_min, top, sc.nodes_per_d_min, sc.buffer_nodes);
+  const auto plan = plan_lattice(lat.grid, volume, area, {false, false, false}, sc.lattice.precision);
+  const double limit = memory_limit_bytes(opt.max_memory_gib);
+  if (!opt.dry_run) {
+    refuse_oversize_lattice(sc.name, plan, limit, "lattice.nodes_per_d_min", sc.nodes_per_d_min);
+    return false;
+  }
+  // The pressure diffuses across the slab through pores of Kozeny-Carman permeability (Sauter
+  // mean diameter, the loose porosity).
+  const double n = kLoosePorosity, ds = d3 / d2 / lat.grid.dx;
+  const double nu = (sc.lattice.tau - 0.5) / 3, k = ds * ds * n * n * n / (180 * (1 - n) * (1 - n));
+  print_dry_run(sc.name, plan, limit, estimate_steady_steps(lat.slab_hi - lat.slab_lo, k / (3 * nu * n), sc.flow.tolerance),
+                trial_sweep_rate({sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary,
+                                  sc.lattice.precision},
+                                 {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau}),
+                {fmt::format("the reference solve; then {} warm-started linearity solves, and the DEM: {}, a ramp of {} "
+                             "gradients (not estimated)",
+                             sc.linearity.size(), rows.empty() ? fmt::format("deposition of {} grains", d.size())
+                                                               : fmt::format("{} grains from {}", rows.size(), sc.grains_file->string()),
+                             sc.i_steps)});
+  return true;
+}
+
+}  // namespace
 
 RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch total;
@@ -34,10 +88,27 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   so.gravity = sc.gravity.g;
   const dem::RelaxCriteria crit = relax_criteria(sc.relax);
   dem::Grains grains;
-  if (sc.grains_file) {
-    const auto rows = io::read_spheres_csv(*sc.grains_file);
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const auto& r = rows[k];
+  const std::vector<io::SphereRow> file_rows = sc.grains_file ? io::read_spheres_csv(*sc.grains_file) : std::vector<io::SphereRow>{};
+  if (sc.grains_file && !file_rows.empty()) {
+    const auto [lo, hi] = std::minmax_element(file_rows.begin(), file_rows.end(), [](const auto& a, const auto& b) { return a.d < b.d; });
+    refuse_implausible_grain_size(reader, lo->d, hi->d, "grains.file", "grains.file");
+  } else if (!sc.grains_file) {
+    refuse_implausible_grain_size(reader, sc.grains.d_min, sc.grains.d_max, "grains.d_min", "grains.d_max");
+  }
+  if (plan_or_dry_run(sc, file_rows, opt)) return {};
+  QuickCheckpoint ck;
+  if (opt.resume) {
+    ck = read_checkpoint(opt.out_dir);
+    if (ck.scene_digest != reader.text())
+      throw InputError(fmt::format("--resume: the checkpoint in {} was written for another scene or other --set values; "
+                                   "resume with the same scene and --set, or run without --resume",
+                                   opt.out_dir.string()));
+    for (std::size_t k = 0; k < ck.d.size(); ++k) grains.add(Vec3(ck.x[k], ck.y[k], ck.z[k]), ck.d[k], sc.grains.density);
+    progress.line("quick condition '{}': resumed from {} ({} grains{})", sc.name, checkpoint_path(opt.out_dir).string(),
+                  ck.d.size(), ck.reference ? fmt::format(", the reference solve at step {}", ck.reference->done) : "");
+  } else if (sc.grains_file) {
+    for (std::size_t k = 0; k < file_rows.size(); ++k) {
+      const auto& r = file_rows[k];
       if (r.z - r.d / 2 < -1e-9 * r.d)
         throw InputError(fmt::format("{}:{}: grain below the floor z = 0 (z = {:g} m, d = {:g} m)",
                                      sc.grains_file->string(), k + 2, r.z, r.d));
@@ -54,7 +125,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                               "({:.3g} m; at most {:g} % is a packing at rest): check the file's units (metres) and columns x,y,z,d",
                               sc.grains_file->string(), o->i, o->j, o->i + 2, o->j + 2, 100 * o->fraction, o->depth,
                               100 * kMaxFileOverlap));
-    progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, rows.size(), sc.grains_file->string());
+    progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, file_rows.size(), sc.grains_file->string());
   } else {
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
                   sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
@@ -62,7 +133,18 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     const auto pos = dep.sim.wrapped_positions();
     for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
   }
-  pre.push_back({"deposition", sw.seconds(), peak_memory_mib()});
+  if (!opt.resume) {
+    ck.scene_digest = reader.text();
+    for (std::size_t k = 0; k < grains.size(); ++k) {
+      ck.x.push_back(grains.x[k][0]);
+      ck.y.push_back(grains.x[k][1]);
+      ck.z.push_back(grains.x[k][2]);
+      ck.d.push_back(grains.d[k]);
+    }
+    ck.deposition_wall_s = sw.seconds();
+    write_checkpoint(opt.out_dir, ck);
+  }
+  pre.push_back({"deposition", ck.deposition_wall_s, peak_memory_mib()});
 
   // ---- the pipeline
   coupling::QuickSpec q;
@@ -100,6 +182,14 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   if (sc.grains.density <= sc.fluid.density)
     reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
   const double q_tolerance = q.steady.tolerance;
+  Stopwatch since_save;
+  q.reference_hooks.wanted = [&] { return since_save.seconds() > kCheckpointEverySeconds; };
+  q.reference_hooks.save = [&](const lbm::SteadyCheckpoint& c, bool) {
+    ck.reference = c;
+    write_checkpoint(opt.out_dir, ck);
+    since_save = Stopwatch();
+  };
+  if (ck.reference) q.reference_hooks.resume = &*ck.reference;  // read once, when the solve starts
   const auto R = coupling::run_quick_condition(std::move(q), progress);
 
   // ---- files
@@ -128,14 +218,17 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     tables.push_back(std::move(s));
   }
   io::Json j = result_header("quick_condition", sc.name, opt);
+  j["resumed"] = opt.resume;
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
   j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;
   j["critical_gradient_zero_crossing_spread"] = R.i_c_zero_crossing_spread;
-  j["critical_gradient_motion"] = R.i_c_motion;
-  j["critical_gradient_motion_bracket"] = {R.i_c_motion_bracket_lo, R.i_c_motion_bracket_hi};
+  // null: the ramp never reached motion (a warning says which key to raise)
+  j["critical_gradient_motion"] = finite_or_null(R.i_c_motion);
+  j["critical_gradient_motion_bracket"] =
+      std::isnan(R.i_c_motion) ? io::Json(nullptr) : io::Json{R.i_c_motion_bracket_lo, R.i_c_motion_bracket_hi};
   j["critical_gradient_analytic"] = R.i_c_analytic;
-  j["first_grain_motion_gradient"] = R.i_first_grain_motion;
+  j["first_grain_motion_gradient"] = finite_or_null(R.i_first_grain_motion);
   j["critical_gradient_analytic_geometric"] = R.i_c_analytic_geometric;
   j["critical_gradient_force_balance"] = R.i_c_force_balance;
   j["critical_gradient_assembly_balance"] = R.i_c_assembly_balance;
@@ -158,7 +251,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                  {"length", R.sample_length},
                  {"grain_top", R.grain_top},
                  {"surface", {{"mean", R.surface.mean}, {"rms", R.surface.rms}, {"min", R.surface.min},
-                              {"max", R.surface.max}, {"samples_per_side", R.surface.samples_per_side}}},
+                              {"max", R.surface.max}, {"samples_per_side", R.surface.samples_per_side},
+                              {"open_fraction", R.surface.open_fraction}}},
                  {"solid_fraction_above", R.solid_above_sample},
                  {"submerged_weight", R.submerged_weight_sample}};
   j["grains"] = R.positions.size();
@@ -168,7 +262,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
   j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
   // the stop's estimates are null while no decay has been seen (result files hold finite numbers)
-  const auto finite = [](double x) { return std::isfinite(x) ? io::Json(x) : io::Json(nullptr); };
+  const auto finite = finite_or_null;
   io::Json lin = io::Json::array();
   for (const auto& c : R.linearity)
     lin.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio}, {"max_grain_deviation_over_weight", c.max_grain_deviation},
@@ -182,7 +276,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                          {"force_balance_error", std::abs(ref.total[2] - ref.pressure_drop * R.area) / (ref.pressure_drop * R.area)},
                          {"superficial_velocity", ref.superficial_velocity}, {"permeability",
                           ref.superficial_velocity * sc.fluid.density * sc.fluid.kinematic_viscosity / ref.gradient},
-                         {"lbm_steps", ref.steps}, {"converged", ref.converged}, {"mach", ref.u_max_lu * std::sqrt(3.0)},
+                         {"lbm_steps", ref.steps}, {"lbm_steps_this_run", ref.steps_run},
+                         {"resumed_at_step", ref.resumed_at}, {"converged", ref.converged}, {"mach", ref.u_max_lu * std::sqrt(3.0)},
                          {"rho_range", {ref.rho_min, ref.rho_max}},
                          // the stop (lbm/steady.hpp): the change in the last window, and the
                          // extrapolated distance to the steady state it stopped on
@@ -216,6 +311,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["stages"] = st;
   j["wall_time_s"] = total.seconds();
   io::write_json(opt.out_dir / "result.json", j);
+  std::filesystem::remove(checkpoint_path(opt.out_dir));  // the run is complete: nothing to resume
   progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
                 "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f}); intersection/classical - 1 = {:+.2f} %",
                 R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,

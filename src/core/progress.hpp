@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <string>
 
+#include "core/interrupt.hpp"
+
 namespace qs {
 
 class Progress {
@@ -15,12 +17,16 @@ class Progress {
   // Always printed (unless quiet).
   template <class... A>
   void line(fmt::format_string<A...> f, A&&... a) const {
+    throw_if_interrupted();
+    std::string s = fmt::format(f, std::forward<A>(a)...);
+    record_progress_line(s);
     if (quiet_) return;
-    std::fputs((fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
+    std::fputs((s + "\n").c_str(), stderr);
   }
   // Printed at most once per min_interval seconds.
   template <class... A>
   void tick(fmt::format_string<A...> f, A&&... a) {
+    throw_if_interrupted();  // the long loops' one place between sweeps
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - last_).count() < min_interval_) return;

@@ -92,7 +92,7 @@ std::vector<std::array<double, 3>> FixedBed::grain_forces_lu() const {
   return out;
 }
 
-FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
+FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks) {
   Stopwatch sw;
   const auto& g = spec_.grid;
   FixedBedSolution s;
@@ -108,7 +108,7 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) so.force_offset[i][2] = s.gradient_lu * volume_lu_[i];
   auto rep = lbm::run_to_steady(*solver_, so, [&](long step, double res, const lbm::Health& h) {
     progress.tick("    lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
-  });
+  }, hooks);
   s.steps = rep.steps - start;
   s.converged = rep.converged;
   s.residual = rep.residual;
@@ -118,6 +118,8 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress) {
   s.grain_force_error = rep.object_force_error;
   s.velocity_error = rep.velocity_error;
   s.window = rep.window;
+  s.steps_run = rep.steps_run;
+  s.resumed_at = rep.resumed_at;
   const auto f = solver_->object_forces(centres_lu_);
   const double fu = units_.force_to_si(1.0), tu = units_.torque_to_si(1.0);
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) {

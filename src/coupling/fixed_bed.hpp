@@ -59,6 +59,7 @@ struct FixedBedSolution {
   double decay_rate = 0, error_estimate = 0;
   double total_force_error = 0, grain_force_error = 0, velocity_error = 0;
   long window = 0;
+  long steps_run = 0, resumed_at = 0;  // lbm::SteadyReport's: sweeps of this process, and the resumed step
   double wall_time_s = 0;
 };
 
@@ -73,7 +74,8 @@ class FixedBed {
   // counts the layer it cuts in proportion).
   double lattice_porosity(double z0, double z1) const;
   // Solves from the current state (a warm start when called again) at gradient G (Pa/m).
-  FixedBedSolution solve(double gradient, Progress& progress);
+  // hooks: checkpoints of the solve, or the one to resume from (lbm/steady.hpp).
+  FixedBedSolution solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks = {});
   double grain_volume_lattice(std::size_t i) const { return volume_lu_[i] * std::pow(spec_.grid.dx, 3); }
   double grain_cells(std::size_t i) const { return volume_lu_[i]; }  // solid cells of sphere i
   // solve() in two parts, for a caller that steps the solver itself (the convergence study,

@@ -71,6 +71,10 @@ BedLattice bed_lattice(double lx, double ly, double d_min, double grain_top, dou
 
 namespace {
 
+// The share of the worst-case half-node shell above which the lattice porosity is reported as off
+// the geometric one (see the lattice stage).
+constexpr double kPorosityShellShare = 0.1;
+
 void add_stage(QuickResult& r, const std::string& name, const Stopwatch& sw) {
   r.stages.push_back({name, sw.seconds(), peak_memory_mib()});
 }
@@ -156,6 +160,11 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   pr.line("  sample length dL = {:.4g} mm ({}): {:.2f} % of the grains' volume above it",
           R.sample_length * 1e3, sp.sample_top == SampleTop::mean_surface ? "mean free surface" : "top of the highest grain",
           100 * R.solid_above_sample);
+  if (R.surface.open_fraction > 0 && sp.sample_top == SampleTop::mean_surface)
+    Progress::warn("the free surface reaches the floor over {:.3g} % of the area (columns with no grain above them: "
+                   "straight channels through the sample, as in a lattice-aligned array); the mean free surface counts "
+                   "them at z = 0, so dL = {:.4g} mm is short of the sample: use sample.top = \"highest_grain\"",
+                   100 * R.surface.open_fraction, R.sample_length * 1e3);
 
   // ---- 2. the lattice: a slab holding every grain, [0, n_slab dx) (dL <= n_slab dx), between fluid layers and Zou-He faces
   sw = Stopwatch();
@@ -182,6 +191,17 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   R.units = bed.units();
   R.porosity_lattice = bed.lattice_porosity(0.0, R.sample_length);
   add_stage(R, "lattice", sw);
+  // A sphere's nodes miss or add at most a half-node shell, 3 (1 - n) / N of the porosity at N nodes
+  // per diameter; grains at random offsets cancel that to far below a tenth of it (the paper
+  // scene: 3e-4), grains aligned with the lattice (a cubic array on the nodes) do not.
+  const double n_nodes = d_min / grid.dx;
+  const double porosity_bound = kPorosityShellShare * 3 * (1 - R.porosity_geometric) / n_nodes;
+  if (std::abs(R.porosity_lattice - R.porosity_geometric) > porosity_bound)
+    Progress::warn("the lattice porosity {:.4f} differs from the geometric {:.4f} by more than {:.3g} (a tenth of "
+                   "the half-node shell at {:.1f} nodes per d_min): grains aligned with the lattice or under-resolved; "
+                   "the classical i_c of the two differ by {:.2g} %: raise lattice.nodes_per_d_min or offset the grains",
+                   R.porosity_lattice, R.porosity_geometric, porosity_bound, n_nodes,
+                   100 * std::abs(R.porosity_geometric - R.porosity_lattice) / (1 - R.porosity_geometric));
   pr.line("  lattice {} x {} x {} ({} fluid nodes), dx = {:.4g} m ({:.1f} nodes per d_min), slab {:.4g} mm; "
           "sample porosity {:.4f} (lattice) {:.4f} (geometric)",
           grid.nx, grid.ny, grid.nz, bed.topology().size(), grid.dx, d_min / grid.dx, slab_length * 1e3,
@@ -203,7 +223,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
                                                            (3.0 * n_slab)) /
                                (gamma_w * to_slab);
   pr.line("  lbm at the reference gradient i = {:.4g}", R.i_ref);
-  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr);
+  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr, sp.reference_hooks);
   if (!R.reference.converged)
     Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps",
                    R.reference.steps, R.reference.residual);
@@ -312,7 +332,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     pr.line("  i = {:6.3f}: {}  moved {:5.1f}% of grains, max displacement {:.2e} d_min, {} DEM steps, bottom sigma_zz {:.4g} Pa",
             i, p.moving ? "MOVING" : (p.converged ? "static" : "static (relax cap)"), 100 * p.lifted_fraction,
             p.max_displacement / d_min, p.dem_steps, p.stress.front().sigma_zz);
-    if (p.lifted_fraction > 0 && R.i_first_grain_motion < 0) R.i_first_grain_motion = i;
+    if (p.lifted_fraction > 0 && std::isnan(R.i_first_grain_motion)) R.i_first_grain_motion = i;
     if (!p.moving) {
       last_static = sim;
       i_static = i;
@@ -344,6 +364,10 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     R.i_c_motion_bracket_lo = lo;
     R.i_c_motion_bracket_hi = hi;
     R.i_c_motion = 0.5 * (lo + hi);
+  } else {
+    Progress::warn("no bulk motion up to the ramp's last gradient i = {:g} (more than {:g} % of the grains moving): "
+                   "critical_gradient_motion is null; raise gradient.max (the classical i_c of this sample is {:.3g})",
+                   sp.i_max, 100 * sp.bulk_fraction, (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w);
   }
   // Linear fits of the normalized slice stresses over the linear part of the ramp: the points at
   // which the relaxation reached equilibrium. A point that hit the relaxation cap has grains on

@@ -3,6 +3,7 @@
 // on the fixed grains from the LBM at a reference gradient (checked for proportionality at other
 // gradients), then the DEM under submerged weight plus the scaled forces at each gradient of the
 // ramp, the slice stresses, and the critical gradient from three detectors.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,7 @@ struct QuickSpec {
   // velocity_tolerance says otherwise (the flux only enters the Reynolds number and the
   // permeability it reports) (lbm/steady.hpp; issue 14).
   lbm::SteadyOptions steady = quick_steady_options();
+  lbm::SteadyHooks reference_hooks;  // checkpoints of the reference solve, or one to resume from
   // Ramp
   double i_max = 1.5;
   int i_steps = 31;                   // gradients 0, i_max/(n-1), ..., i_max
@@ -159,8 +161,9 @@ struct QuickResult {
   double sigma_bottom_0 = 0;  // Pa, bottom slice at i = 0 (normalization)
   std::vector<SliceFit> fits;
   double i_c_intersection = 0, i_c_intersection_spread = 0, i_c_zero_crossing = 0, i_c_zero_crossing_spread = 0;
-  double i_c_motion = 0, i_c_motion_bracket_lo = 0, i_c_motion_bracket_hi = 0;
-  double i_first_grain_motion = -1;  // first ramp gradient at which any grain moved (surface grains)
+  // NaN when the ramp never moved the bulk (or any grain) up to i_max: there is no onset to report.
+  double i_c_motion = NAN, i_c_motion_bracket_lo = NAN, i_c_motion_bracket_hi = NAN;
+  double i_first_grain_motion = NAN;  // first ramp gradient at which any grain moved (surface grains)
   double i_c_analytic = 0, i_c_analytic_geometric = 0;
   double i_c_force_balance = 0;     // seepage force total = the sample's submerged weight
   double i_c_assembly_balance = 0;  // seepage force total = every grain's submerged weight (the whole assembly lifts)

@@ -339,6 +339,12 @@ Equilibrium Simulation::equilibrium() const {
 RelaxResult Simulation::relax(const RelaxCriteria& c, const std::function<void(long long, const Equilibrium&)>& report) {
   RelaxResult r;
   const long long every = std::max<long long>(1, c.check_every);
+  // creep windows: the mean kinetic ratio of each window and its share of balanced checks, the
+  // last four kept
+  const long long window = std::max<long long>(1, std::llround(kCreepContactTimes / opt_.time_step_fraction / double(every)));
+  std::vector<double> window_means;
+  double kinetic_sum = 0;
+  long long in_window = 0, balanced_checks = 0;
   while (r.steps < c.max_steps) {
     const long long n = std::min(every, c.max_steps - r.steps);
     run(n);
@@ -346,9 +352,29 @@ RelaxResult Simulation::relax(const RelaxCriteria& c, const std::function<void(l
     r.final = equilibrium();
     if (report) report(r.steps, r.final);
     if (!std::isfinite(r.final.kinetic_ratio)) throw std::runtime_error("dem: non-finite kinetic energy");
-    if (r.final.contacts > 0 && r.final.unbalanced_force_ratio < c.unbalanced_force_ratio &&
-        r.final.kinetic_ratio < c.kinetic_ratio) {
+    const bool balanced = r.final.contacts > 0 && r.final.unbalanced_force_ratio < c.unbalanced_force_ratio;
+    if (balanced && r.final.kinetic_ratio < c.kinetic_ratio) {
       r.converged = true;
+      break;
+    }
+    if (!c.detect_creep) continue;
+    kinetic_sum += r.final.kinetic_ratio;
+    balanced_checks += balanced;
+    if (++in_window < window) continue;
+    window_means.push_back(kinetic_sum / double(in_window));
+    // most checks balanced: quasi-static, not grains still falling (creep comes with slips that
+    // unbalance a check now and then)
+    const bool quasi_static = 2 * balanced_checks >= in_window;
+    kinetic_sum = 0;
+    in_window = balanced_checks = 0;
+    if (!quasi_static) {
+      window_means.clear();
+      continue;
+    }
+    if (window_means.size() > 4) window_means.erase(window_means.begin());
+    if (window_means.size() == 4 && window_means.back() > 0.1 * window_means.front()) {
+      r.creeping = true;
+      r.creep_kinetic_decay = window_means.back() / window_means.front();
       break;
     }
   }

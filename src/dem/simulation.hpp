@@ -46,7 +46,14 @@ struct RelaxCriteria {
   double kinetic_ratio = 1.0e-7;           // kinetic energy per grain / (m_mean g d_mean)
   long long max_steps = 5'000'000;
   long long check_every = 200;
+  // Creep: the forces balance (unbalanced below its tolerance) at most checks of four windows of
+  // kCreepContactTimes contact durations, yet the mean kinetic ratio of the last window is more
+  // than a tenth of the first's. A damped packing that settles loses decades of kinetic energy in
+  // that time; one that slides at balanced forces (a friction law without a static force) does
+  // not, and would run to max_steps. Off unless set.
+  bool detect_creep = false;
 };
+inline constexpr double kCreepContactTimes = 5000;
 
 struct Equilibrium {
   double unbalanced_force_ratio = 0.0;  // +inf when there is no contact
@@ -57,6 +64,8 @@ struct Equilibrium {
 struct RelaxResult {
   long long steps = 0;  // steps taken by this call
   bool converged = false;
+  bool creeping = false;           // stopped early: see RelaxCriteria::detect_creep
+  double creep_kinetic_decay = 0;  // when creeping: last window's mean kinetic ratio over the first's
   Equilibrium final;
 };
 

@@ -38,6 +38,7 @@ SurfaceProfile surface_profile(const std::vector<Sphere>& spheres, double lx, do
     p.max = std::max(p.max, t);
   }
   p.mean = sum / double(top.size());
+  p.open_fraction = double(std::count(top.begin(), top.end(), 0.0)) / double(top.size());
   for (double t : top) sum2 += (t - p.mean) * (t - p.mean);
   p.rms = std::sqrt(sum2 / double(top.size()));
   return p;

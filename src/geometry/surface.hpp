@@ -13,6 +13,7 @@ struct SurfaceProfile {
   double mean = 0;       // m, mean column height
   double rms = 0;        // m, root-mean-square deviation from the mean (roughness)
   double min = 0, max = 0;  // m, lowest and highest column
+  double open_fraction = 0;  // share of the columns with no solid above the floor (channels through the sample)
   int samples_per_side = 0;
 };
 

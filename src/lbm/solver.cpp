@@ -5,6 +5,7 @@
 #include <cstring>
 #include <new>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -260,6 +261,15 @@ class Solver final : public FlowSolver {
     g.resize(std::size_t(Q) * N_);
     for (int q = 0; q < Q; ++q)
       for (std::size_t n = 0; n < N_; ++n) g[std::size_t(q) * N_ + n] = double(a_[std::size_t(q) * S_ + n]);
+  }
+
+  void set_populations(const std::vector<double>& g, long steps_done) override {
+    if (g.size() != std::size_t(Q) * N_)
+      throw std::invalid_argument("set_populations: " + std::to_string(g.size()) + " values for " +
+                                  std::to_string(std::size_t(Q) * N_));
+    for (int q = 0; q < Q; ++q)
+      for (std::size_t n = 0; n < N_; ++n) a_[std::size_t(q) * S_ + n] = Real(g[std::size_t(q) * N_ + n]);
+    steps_ = steps_done;
   }
 
   Health health() const override {

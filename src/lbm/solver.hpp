@@ -77,6 +77,9 @@ class FlowSolver {
   virtual std::vector<ObjectForce> object_forces(const std::vector<std::array<double, 3>>& centres) const = 0;
   // The stored post-collision populations g_q = f_q - w_q rho0, g[q * size + n] (a copy).
   virtual void populations(std::vector<double>& g) const = 0;
+  // The state populations() gave, and the step count it was taken at (a checkpoint restored: the
+  // sweeps after it repeat those of the run it was taken from, bit for bit).
+  virtual void set_populations(const std::vector<double>& g, long steps_done) = 0;
   virtual Health health() const = 0;
   virtual const Topology& topology() const = 0;
   virtual std::size_t memory_bytes() const = 0;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace qs::lbm {
 namespace {
@@ -150,6 +151,17 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   return windows_ >= 2 && std::max(c_total, c_object) < kFloor * o_.tolerance && c_velocity < kFloor * tol_u;
 }
 
+void SteadyMonitor::restore(const State& s) {
+  r_ = s.report;
+  u_prev_ = s.u_prev;
+  du_prev_ = s.du_prev;
+  ratios_ = s.ratios;
+  f_prev_ = s.f_prev;
+  df_prev_ = s.df_prev;
+  tail_ = s.tail;
+  windows_ = s.windows;
+}
+
 std::vector<V3> SteadyMonitor::extrapolated_forces() const {
   auto f = f_prev_;
   if (std::isfinite(tail_))
@@ -165,13 +177,28 @@ V3 SteadyMonitor::extrapolated_velocity_sum() const {
   return u;
 }
 
-SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress) {
+SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress, const SteadyHooks& hooks) {
   const auto& t = s.topology();
   const long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
   SteadyMonitor mon(o);
-  mon.start(s.moments().velocity_sum, s.object_forces({}));
   bool converged = false;
   long done = 0;
+  if (hooks.resume) {
+    s.set_populations(hooks.resume->populations, hooks.resume->solver_steps);
+    mon.restore(hooks.resume->monitor);
+    done = hooks.resume->done;
+  } else {
+    mon.start(s.moments().velocity_sum, s.object_forces({}));
+  }
+  const long entry_steps = s.steps_done();
+  const auto checkpoint = [&] {
+    SteadyCheckpoint c;
+    s.populations(c.populations);
+    c.solver_steps = s.steps_done();
+    c.done = done;
+    c.monitor = mon.state();
+    return c;
+  };
   while (done < o.max_steps) {
     const long n = std::min(window, o.max_steps - done);
     s.step(n);
@@ -185,7 +212,13 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
           s.steps_done(), x[0], x[1], x[2], h.rho_min, h.rho_max, h.u_max));
     }
     const bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
-    if (progress) progress(s.steps_done(), mon.report().residual, h);
+    if (hooks.save && hooks.wanted && hooks.wanted()) hooks.save(checkpoint(), false);
+    try {
+      if (progress) progress(s.steps_done(), mon.report().residual, h);
+    } catch (const Interrupted&) {
+      if (hooks.save) hooks.save(checkpoint(), true);
+      throw;
+    }
     if (done >= o.min_steps && met) {
       converged = true;
       break;
@@ -195,6 +228,8 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   r.converged = converged;
   r.window = window;
   r.steps = s.steps_done();
+  r.steps_run = s.steps_done() - entry_steps;
+  r.resumed_at = hooks.resume ? hooks.resume->solver_steps : 0;
   return r;
 }
 

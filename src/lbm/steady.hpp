@@ -50,6 +50,8 @@ struct SteadyOptions {
 
 struct SteadyReport {
   long steps = 0;
+  long steps_run = 0;   // sweeps this call made: steps less those of a resumed checkpoint
+  long resumed_at = 0;  // the solver's step count at the checkpoint resumed from; 0 when not resumed
   bool converged = false;
   double residual = 0;
   double velocity_residual = 0, force_residual = 0;
@@ -82,6 +84,17 @@ class SteadyMonitor {
   std::vector<std::array<double, 3>> extrapolated_forces() const;
   std::array<double, 3> extrapolated_velocity_sum() const;
 
+  // Everything update() carries from window to window (a checkpoint's share of the monitor).
+  struct State {
+    SteadyReport report;
+    std::array<double, 3> u_prev{}, du_prev{}, ratios{};
+    std::vector<std::array<double, 3>> f_prev, df_prev;
+    double tail = 0;
+    int windows = 0;
+  };
+  State state() const { return {r_, u_prev_, du_prev_, ratios_, f_prev_, df_prev_, tail_, windows_}; }
+  void restore(const State& s);
+
  private:
   std::vector<std::array<double, 3>> with_offset(const std::vector<ObjectForce>& f) const;
   SteadyOptions o_;
@@ -96,6 +109,22 @@ class SteadyMonitor {
 
 using SteadyProgress = std::function<void(long step, double residual, const Health& h)>;
 
-SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress = {});
+// A solve to resume: the populations and step count of the solver (FlowSolver::set_populations),
+// the monitor, and the steps this solve had done.
+struct SteadyCheckpoint {
+  std::vector<double> populations;
+  long solver_steps = 0, done = 0;
+  SteadyMonitor::State monitor;
+};
+// Called after every window with the state to save (cheap to ignore: taken only when asked for
+// through `wanted`), and once more when Interrupted unwinds the solve, with forced = true.
+struct SteadyHooks {
+  std::function<bool()> wanted;  // whether to take a checkpoint after this window
+  std::function<void(const SteadyCheckpoint&, bool forced)> save;
+  const SteadyCheckpoint* resume = nullptr;  // continue from this state instead of starting
+};
+
+SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress = {},
+                           const SteadyHooks& hooks = {});
 
 }  // namespace qs::lbm

@@ -133,4 +133,12 @@ std::size_t Topology::memory_bytes() const {
          (group_plan_.size() + group_pool_.size()) * sizeof(int32_t);
 }
 
+std::size_t estimate_solver_bytes(std::size_t cells, std::size_t fluid_nodes, std::size_t links, std::size_t real_bytes) {
+  using d3q19::Q;
+  const std::size_t per_cell = 2 * sizeof(int32_t);
+  const std::size_t per_node = Q * sizeof(int32_t) + sizeof(std::array<int32_t, 3>) + sizeof(int32_t) +
+                               2 * (Q - 1) * sizeof(int32_t) / Topology::kGroup + (2 * Q + 1) * real_bytes;
+  return cells * per_cell + fluid_nodes * per_node + links * sizeof(Link);
+}
+
 }  // namespace qs::lbm

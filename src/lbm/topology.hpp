@@ -94,4 +94,15 @@ class Topology {
   std::vector<int32_t> group_plan_, group_pool_;
 };
 
+// The bytes a solver over this lattice holds, before it exists (a memory guard): the domain's solid
+// map and the Topology's per-cell index (4 + 4 bytes a cell), per fluid node the pull index, its
+// coordinates, link offsets and pull plan, and the two population lattices and force mask in
+// real_bytes precision, and the links. The pull plan's pool of gathered sources is left out
+// (at most 72 bytes a node, a few where the sources run in rows); tests/unit/lbm/test_memory.cpp.
+// Links a solid surface of this area (in dx^2) cuts, on average over its orientations: a plane of
+// normal n is crossed by the D3Q19 directions with c.n > 0, sum c.n per dx^2, whose mean over n is
+// sum |c_q| / 4 = (6 + 12 sqrt 2) / 4 = 5.74.
+constexpr double kLinksPerArea = (6 + 12 * 1.4142135623730951) / 4;
+std::size_t estimate_solver_bytes(std::size_t cells, std::size_t fluid_nodes, std::size_t links, std::size_t real_bytes);
+
 }  // namespace qs::lbm

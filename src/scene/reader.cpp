@@ -29,6 +29,9 @@ std::string Range::describe() const {
 
 Reader Reader::from_file(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: scene file not found", path.string()));
+  if (std::filesystem::is_directory(path))
+    throw InputError(fmt::format("{}: is a folder; give a scene file (TOML), e.g. {}", path.string(),
+                                 (path / "scene.toml").string()));
   try {
     auto t = toml::parse_file(path.string());
     return Reader(std::move(t), path.string(), path.parent_path());
@@ -50,6 +53,12 @@ Reader Reader::from_string(std::string_view text, std::string source) {
 
 Reader Reader::from_table(toml::table t, std::string source, std::filesystem::path dir) {
   return Reader(std::move(t), std::move(source), std::move(dir));
+}
+
+std::string Reader::text() const {
+  std::ostringstream out;
+  out << table_;
+  return out.str();
 }
 
 void Reader::apply_override(const std::string& assignment) {

@@ -60,6 +60,8 @@ class Reader {
   void finish() const;
 
   const std::string& source() const { return source_; }
+  // The table as read, overrides applied, as TOML text (what a checkpoint is matched against).
+  std::string text() const;
   std::string where(std::string_view key) const;  // "file:line" of a key, or the file
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
 

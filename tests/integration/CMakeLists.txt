@@ -12,3 +12,16 @@ add_subdirectory(stability)
 add_test(NAME determinism_threads COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_threads.py
          $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/determinism)
 set_tests_properties(determinism_threads PROPERTIES TIMEOUT 900)
+# Issue 17: warnings and nulls where a quick condition's numbers would mislead (no onset in the
+# ramp, channels open to the floor, lattice porosity off the geometric one), none on a random packing.
+add_test(NAME quick_condition_warnings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/warnings/check_warnings.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/warnings)
+set_tests_properties(quick_condition_warnings PROPERTIES TIMEOUT 600)
+# Issue 17: SIGINT/SIGTERM leave a result.json marked incomplete and exit 130/143.
+add_test(NAME interrupt_partial_result COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt/check_interrupt.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(interrupt_partial_result PROPERTIES TIMEOUT 300)
+# Issue 17: SIGTERM in the LBM reference solve, then --resume: the same result.json figures.
+add_test(NAME interrupt_resume COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt/check_resume.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/resume)
+set_tests_properties(interrupt_resume PROPERTIES TIMEOUT 600)

@@ -100,9 +100,10 @@ check("intersection vs classical", abs(j["critical_gradient"] / ic - 1) < CLASSI
       f"{j['critical_gradient']:.4f} vs {ic:.4f}")
 check("intersection vs bottom slice", abs(j["critical_gradient"] / bottom - 1) < CLASSICAL,
       f"{j['critical_gradient']:.4f} vs {bottom:.4f}")
-print("INFO detectors: intersection {:.4f}, zero crossing {:.4f}, motion {:.4f}; classical {:.4f} (lattice n), "
+motion = j["critical_gradient_motion"]  # null when the ramp never reached onset
+print("INFO detectors: intersection {:.4f}, zero crossing {:.4f}, motion {}; classical {:.4f} (lattice n), "
       "{:.4f} (geometric n)".format(j["critical_gradient"], j["critical_gradient_zero_crossing"],
-                                    j["critical_gradient_motion"], j["critical_gradient_analytic"], ic))
+                                    "none" if motion is None else f"{motion:.4f}", j["critical_gradient_analytic"], ic))
 if j.get("bulk_band"):
     print("INFO " + bulk_band_line(j["bulk_band"]))
 sys.exit(1 if failures else 0)
