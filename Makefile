@@ -52,12 +52,12 @@ fuzz: deps
 
 # The main job: the paper's scene at a resolution that runs in minutes on 2 cores.
 run: build
-	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200
+	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200 --overwrite
 	@$(PY) validation/print_result.py out/paper-200/result.json
 
 # The paper's resolution: 16 lattice nodes per d_min.
 paper: build
-	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200-16 --set lattice.nodes_per_d_min=16
+	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200-16 --overwrite --set lattice.nodes_per_d_min=16
 	@$(PY) validation/print_result.py out/paper-200-16/result.json
 
 validate: build

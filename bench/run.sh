@@ -48,7 +48,7 @@ for r in $(seq "$reps"); do
     bin=$qs; [ "$b" = portable ] && bin=$portable
     kernel=""; [ "$b" = reference ] && kernel=reference
     rm -f "$out/lbm-$b-$prec/result.json"
-    OMP_NUM_THREADS=$threads QS_LBM_KERNEL=$kernel "$bin" run "$root/bench/lbm.toml" --out "$out/lbm-$b-$prec" --quiet \
+    OMP_NUM_THREADS=$threads QS_LBM_KERNEL=$kernel "$bin" run "$root/bench/lbm.toml" --out "$out/lbm-$b-$prec" --quiet --overwrite \
       --set lattice.precision=$prec 2>"$out/lbm-$b-$prec.log" || true
     if [ -f "$out/lbm-$b-$prec/result.json" ]; then
       vals[$v]="${vals[$v]:-} $(mlups "$out/lbm-$b-$prec/result.json")"

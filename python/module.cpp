@@ -119,18 +119,23 @@ py::dict to_python(const qs::app::Table& t) {
 
 // scene: a path (str) or a dict; sets: "key=value" as the command line's --set; out: the output
 // folder. Returns (result dict, {table name: {column: array}}).
-py::tuple run(const py::object& scene, const std::vector<std::string>& sets, const std::string& out, bool quiet) {
+py::tuple run(const py::object& scene, const std::vector<std::string>& sets, const std::string& out, bool quiet,
+               bool overwrite, const std::string& command) {
   qs::app::RunOptions opt;
   opt.out_dir = out;
   opt.quiet = quiet;
+  opt.overwrite = overwrite;
+  opt.command = command;
+  opt.sets = sets;
   auto reader = [&] {
     if (py::isinstance<py::dict>(scene)) {
       opt.scene_path = kDictSource;
       return qs::scene::Reader::from_table(to_table(scene.cast<py::dict>(), ""), kDictSource,
                                            std::filesystem::current_path());
     }
-    opt.scene_path = scene.cast<std::string>();
-    return qs::scene::Reader::from_file(opt.scene_path);
+    const std::string path = scene.cast<std::string>();
+    opt.scene_path = std::filesystem::absolute(path).lexically_normal().string();
+    return qs::scene::Reader::from_file(path);
   }();
   for (const auto& s : sets) reader.apply_override(s);
   qs::app::RunOutput r;
@@ -171,8 +176,10 @@ PYBIND11_MODULE(_quicksand, m) {
   m.doc() = "quicksand's drivers (src/app); use the quicksand package, not this module";
   py::register_exception<qs::InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<qs::DivergenceError>(m, "DivergenceError", PyExc_RuntimeError);
-  m.def("run", &run, py::arg("scene"), py::arg("sets"), py::arg("out"), py::arg("quiet"),
-        "Run a scene (a path or a dict) into the folder out; returns (result, tables).");
+  m.def("run", &run, py::arg("scene"), py::arg("sets"), py::arg("out"), py::arg("quiet"), py::arg("overwrite"),
+        py::arg("command"), "Run a scene (a path or a dict) into the folder out; returns (result, tables).");
+  m.def("keys", &qs::app::keys, py::arg("kind"), py::arg("markdown"), "`quicksand keys`' text.");
+  m.def("template", &qs::app::scene_template, py::arg("kind"), "`quicksand template KIND`'s scene.");
   m.def("schemes", &schemes, "The registered collision operators, solid and pressure boundaries.");
   m.def("version", &qs::app::version, "quicksand's version.");
   m.def("commit", &qs::app::commit, "The commit it was built from (git describe).");

@@ -87,7 +87,7 @@ def main():
                        capture_output=True)
         run_dir = runs / f"L{n}"
         # LBM steps grow with the column (the pressure diffuses over its height): 60 layers need ~6e4.
-        cmd = [a.bin, "run", str(SCENE), "--out", str(run_dir), "--quiet", "--set", f"grains.file={grains}",
+        cmd = [a.bin, "run", str(SCENE), "--out", str(run_dir), "--quiet", "--overwrite", "--set", f"grains.file={grains}",
                "--set", f"flow.max_steps={max(100000, 2000 * n)}"]
         done = run_dir / "result.json"
         if a.reuse and done.is_file() and json.loads(done.read_text()).get("grains") == 2 * n:

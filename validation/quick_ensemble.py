@@ -84,7 +84,7 @@ def main():
         for top in tops:
             run_dir = out / f"{stem}_runs" / f"seed{seed}_{top}"
             t0 = time.time()
-            cmd = [a.bin, "run", a.scene, "--out", str(run_dir), "--quiet", "--set", f"grains.seed={seed}",
+            cmd = [a.bin, "run", a.scene, "--out", str(run_dir), "--quiet", "--overwrite", "--set", f"grains.seed={seed}",
                    "--set", f"sample.top={top}", "--set", f"lattice.nodes_per_d_min={a.nodes:g}"]
             for kv in a.set:
                 cmd += ["--set", kv]

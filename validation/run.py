@@ -146,7 +146,7 @@ class Solver:
                     continue
                 shutil.rmtree(p) if p.is_dir() else p.unlink()
         out_dir.mkdir(parents=True, exist_ok=True)
-        cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet"] + set_args(overrides)
+        cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet", "--overwrite"] + set_args(overrides)
         (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
         t0 = time.monotonic()
         try:

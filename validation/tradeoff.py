@@ -48,7 +48,7 @@ COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter"
 def run(binary, scene, sets, out, tol_key, steps_key, max_steps, tol):
     # One steady tolerance for both precisions: with population shifting (the arrays hold
     # f - w rho0) float converges to 1e-8 like double (tests/unit/lbm/test_float_shift.cpp).
-    cmd = [binary, "run", str(ROOT / scene), "--out", str(out), "--quiet",
+    cmd = [binary, "run", str(ROOT / scene), "--out", str(out), "--quiet", "--overwrite",
            "--set", f"{tol_key}={tol}", "--set", f"{steps_key}={max_steps}"]
     cmd += [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
     t0 = time.monotonic()
@@ -101,7 +101,7 @@ def sweep_sc(a, out):
     for k, (sb, c, tau, p, n) in enumerate(grid, 1):
         setting = f"{sb}/{c}/tau{tau}/{p}/N{n}"
         sets = {"lattice.solid_boundary": sb, "lattice.collision": c, "lattice.tau": tau,
-                "lattice.precision": p, "geometry.nodes_per_diameter": n}
+                "lattice.precision": p, "lattice.nodes_per_d_min": n}
         # The diffusion time grows like 1/(tau - 1/2): the step cap with it.
         cap = int(20000 * max(1.0, 0.5 / (tau - 0.5)))
         j, wall, err = run(a.bin, "scenes/flow/sc-0125.toml", sets, out / "tradeoff_run", "run.tolerance",

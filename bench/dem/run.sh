@@ -21,7 +21,7 @@ sets=(--set contact.friction=0.0 --set contact.deposition_friction=0.0 --set rel
 export IPYTHONDIR=$out/ipython MPLCONFIGDIR=$out/mpl
 qs_times=() yade_times=()
 for r in $(seq "$reps"); do
-  OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} "$qs" run "$scene" --out "$out/quicksand" "${sets[@]}" --quiet 2>&1 |
+  OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} "$qs" run "$scene" --out "$out/quicksand" "${sets[@]}" --quiet --overwrite 2>&1 |
     grep -v "^warning: deposition: equilibrium not reached" || true
   read -r nsteps dt kn alpha rho lx ly g qs_s < <(/usr/bin/python3 - "$out/quicksand/result.json" <<'PY'
 import json, sys

@@ -136,7 +136,7 @@ def _override_lines(overrides) -> list[str]:
     return [str(s) for s in overrides]
 
 
-def run(scene, overrides=None, out=None, quiet: bool = True) -> Result:
+def run(scene, overrides=None, out=None, quiet: bool = True, overwrite: bool = False) -> Result:
     """Run a scene as `quicksand run` does.
 
     scene: a scene file (str or os.PathLike), or a whole scene as nested dicts (as tomllib
@@ -146,6 +146,8 @@ def run(scene, overrides=None, out=None, quiet: bool = True) -> Result:
     out: the output folder for result.json and the other files; None: a temporary folder,
       deleted afterwards (the content is still in the Result).
     quiet: no progress lines (warnings still print, to stderr).
+    overwrite: replace an earlier run's files in out (without it such a folder is refused, as
+      `quicksand run` without --overwrite refuses it).
 
     Raises InputError (a ValueError) for bad input, naming the key, and DivergenceError (a
     RuntimeError) when the run diverges.
@@ -157,12 +159,15 @@ def run(scene, overrides=None, out=None, quiet: bool = True) -> Result:
     else:
         raise TypeError(f"scene: a path or a dict, not {type(scene).__name__}")
     sets = _override_lines(overrides)
+    # result.json's "command": the call, as the command line records its own.
+    command = "python: quicksand.run({!r}, {!r}, out={!r})".format(
+        "<dict>" if isinstance(scene_arg, dict) else scene_arg, sets, None if out is None else os.fspath(out))
     if not quiet:  # what Python printed before the C++ progress lines
         sys.stdout.flush()
     if out is not None:
         out = Path(out)
-        result, arrays = _quicksand.run(scene_arg, sets, os.fspath(out), bool(quiet))
+        result, arrays = _quicksand.run(scene_arg, sets, os.fspath(out), bool(quiet), bool(overwrite), command)
         return Result(result, arrays, out)
     with tempfile.TemporaryDirectory(prefix="quicksand-") as tmp:
-        result, arrays = _quicksand.run(scene_arg, sets, tmp, bool(quiet))
+        result, arrays = _quicksand.run(scene_arg, sets, tmp, bool(quiet), False, command)
     return Result(result, arrays, None)

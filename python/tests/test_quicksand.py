@@ -41,9 +41,10 @@ sys.path.insert(0, str(BUILD / "python"))  # the module of the same build as the
 
 import quicksand  # noqa: E402
 
-# Fields that measure the run, not its result, and the build's commit (test_version_matches_cli
-# checks that the module and the command line come from the same one).
-TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups", "commit"}
+# Fields that measure the run, not its result, the build's commit (test_version_matches_cli
+# checks that the module and the command line come from the same one) and the command (a
+# Python call here, a command line there).
+TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups", "commit", "command"}
 
 
 def scene_path(rel: str) -> str:
@@ -209,11 +210,26 @@ def test_dict_scene_with_overrides():
         {k: v for k, v in r2.items() if k != "scene"})
 
 
+def test_an_earlier_runs_folder_needs_overwrite(tmp_path):
+    scene = tomllib.loads(Path(scene_path("flow/channel.toml")).read_text())
+    scene["geometry"]["nodes_per_width"] = 8
+    r = quicksand.run(scene, out=tmp_path)
+    assert (tmp_path / "scene.resolved.toml").is_file() and r["files"][-1] == "result.json"
+    with pytest.raises(quicksand.InputError, match="holds another run's files.*--overwrite"):
+        quicksand.run(scene, out=tmp_path)
+    r2 = quicksand.run(scene, {"lattice.tau": 0.8}, out=tmp_path, overwrite=True)
+    assert r2["lattice"]["tau"] == 0.8 and r2["command"].startswith("python: quicksand.run(")
+    # The resolved scene runs as is and gives the same figures.
+    r3 = quicksand.run(str(tmp_path / "scene.resolved.toml"))
+    assert strip_timing({k: v for k, v in r3.items() if k != "scene"}) == strip_timing(
+        {k: v for k, v in r2.items() if k != "scene"})
+
+
 def test_bad_value_raises_input_error():
     with pytest.raises(quicksand.InputError, match=r"lattice\.tau") as e:
         quicksand.run(scene_path("flow/channel.toml"), {"lattice.tau": 0.4})
     assert isinstance(e.value, ValueError)
-    with pytest.raises(quicksand.InputError, match=r"unknown key 'lattice\.tua'"):
+    with pytest.raises(quicksand.InputError, match=r"unknown key 'lattice\.tua' \(did you mean lattice\.tau\?\)"):
         quicksand.run(scene_path("flow/channel.toml"), {"lattice.tua": 0.8})
     with pytest.raises(quicksand.InputError, match="scene file not found"):
         quicksand.run(scene_path("flow/no-such-scene.toml"))

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fmt/format.h>
 #include <string>
 #include <vector>
@@ -8,20 +9,48 @@
 #include "app/drivers.hpp"
 #include "core/error.hpp"
 
+namespace {
+
+// The command line as a shell would take it back (result.json's "command").
+std::string command_line(int argc, char** argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    std::string a = argv[i];
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789_-+=.,/:@%") == std::string::npos;
+    if (!plain) {
+      std::string q = "'";
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      a = q + "'";
+    }
+    out += (i ? " " : "") + a;
+  }
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"quicksand: DEM-LBM prediction of the quick condition (boiling onset) in sands"};
   app.set_version_flag("--version", "quicksand " + qs::app::build_info());
   app.require_subcommand(1);
 
-  std::string scene_path, out_dir;
+  std::string scene_path, out_dir, kind;
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, overwrite = false, markdown = false;
   auto* run = app.add_subcommand("run", "run a scene (kind = flow | packing | quick_condition)");
   run->add_option("scene", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_option("--set", sets, "override a scene value, key=value (repeatable), e.g. lattice.tau=0.8");
   run->add_flag("--quiet", quiet, "no progress lines (warnings and errors still print)");
+  run->add_flag("--overwrite", overwrite,
+                "replace the files of an earlier run in the output folder (without it such a folder is refused)");
   auto* schemes = app.add_subcommand("schemes", "list the registered collision operators and boundary schemes");
+  auto* keys = app.add_subcommand("keys", "list every scene key with its unit, default, range and meaning");
+  keys->add_option("kind", kind, "flow | packing | quick_condition (default: all)");
+  keys->add_flag("--markdown", markdown, "as docs/scene-reference.md (every kind unless one is given)");
+  auto* tmpl = app.add_subcommand("template", "print an annotated scene of a kind that runs as is");
+  tmpl->add_option("kind", kind, "flow | packing | quick_condition")->required();
 
   try {
     app.parse(argc, argv);
@@ -34,12 +63,23 @@ int main(int argc, char** argv) {
       qs::app::print_schemes();
       return 0;
     }
+    if (keys->parsed()) {
+      fmt::print("{}", qs::app::keys(kind, markdown));
+      return 0;
+    }
+    if (tmpl->parsed()) {
+      fmt::print("{}", qs::app::scene_template(kind));
+      return 0;
+    }
     auto reader = qs::scene::Reader::from_file(scene_path);
     for (const auto& s : sets) reader.apply_override(s);
     qs::app::RunOptions opt;
     opt.out_dir = out_dir;  // empty: out/<scene name>
     opt.quiet = quiet;
-    opt.scene_path = scene_path;
+    opt.overwrite = overwrite;
+    opt.scene_path = std::filesystem::absolute(scene_path).lexically_normal().string();
+    opt.command = command_line(argc, argv);
+    opt.sets = sets;
     qs::app::run_scene(reader, opt);
     return 0;
   } catch (const qs::InputError& e) {

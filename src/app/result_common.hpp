@@ -1,9 +1,14 @@
 #pragma once
-// Pieces every driver's result.json shares: header, units block, stage log.
+// Pieces every driver's result.json shares: header (what ran, from where, how), units block,
+// stage log; the output folder's claim and the last write.
+#include <fmt/format.h>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/drivers.hpp"
+#include "app/output_dir.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
 #include "io/json_out.hpp"
@@ -12,14 +17,47 @@
 
 namespace qs::app {
 
-inline io::Json result_header(const std::string& kind, const std::string& name, const RunOptions& opt) {
+// precision: the lattice's populations ("double" | "float"); the DEM is double throughout.
+inline io::Json result_header(const std::string& kind, const std::string& name, const RunOptions& opt,
+                              const std::string& precision) {
   io::Json j;
   j["kind"] = kind;
   j["name"] = name;
   j["version"] = version();
   j["commit"] = commit();
   j["scene"] = opt.scene_path;
+  j["scene_resolved"] = "scene.resolved.toml";
+  j["command"] = opt.command;
+  j["threads"] = threads();
+  j["precision"] = precision;
   return j;
+}
+
+// After the scene is read and checked: the output folder (refused if it holds another run's
+// files, unless --overwrite) and scene.resolved.toml, the scene as this run uses it.
+inline OutputDir claim_output(const scene::Reader& reader, const RunOptions& opt) {
+  OutputDir out(opt.out_dir, opt.overwrite, reader.input_paths());
+  std::string header = fmt::format(
+      "# {} as run by quicksand {} ({}): every key with the value used, defaults and --set overrides\n"
+      "# included; `quicksand run` on this file reproduces the run.\n",
+      opt.scene_path, version(), commit());
+  for (const auto& s : opt.sets) header += fmt::format("# --set {}\n", s);
+  out.write("scene.resolved.toml", [&](const std::filesystem::path& p) {
+    std::ofstream f(p);
+    f << reader.resolved_toml(header);
+    if (!f) throw std::runtime_error("cannot write " + p.string());
+  });
+  return out;
+}
+
+// result.json, last (its presence means the run finished): with every warning printed during
+// the run and the list of the folder's files.
+inline void write_result(OutputDir& out, io::Json& j) {
+  j["warnings"] = Progress::warnings();
+  std::vector<std::string> files = out.files();
+  files.push_back("result.json");
+  j["files"] = files;
+  out.write("result.json", [&](const std::filesystem::path& p) { io::write_json(p, j); });
 }
 
 // The registry's names, for the scene readers (scene/ does not see lbm/).

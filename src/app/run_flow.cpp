@@ -39,6 +39,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_flow_scene(reader, names);
   reader.finish();
+  OutputDir out = claim_output(reader, opt);
   Progress progress(opt.quiet);
   StageLog stages;
   const auto& geo = sc.geometry;
@@ -152,9 +153,9 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   warn_if_high_mach(sc.name, {std::abs(G_lu), units.nu_lu(), char_length / grid.dx, double(topo.size()) / double(topo.cells()),
                               geo.type == "channel" || geo.type == "duct"});
   if (geo.type == "sphere_array")
-    warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "geometry.nodes_per_diameter");
+    warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   else if (geo.type == "packing")
-    warn_if_underresolved(sc.name, geo.nodes_per_d_min, sc.lattice.solid_boundary, "geometry.nodes_per_d_min");
+    warn_if_underresolved(sc.name, geo.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   if (fz == lbm::Face::pressure) {
     const double drho = 3 * dp_lu;
     solver->set_pressure_densities(1 + drho / 2, 1 - drho / 2);
@@ -195,7 +196,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const double porosity = double(topo.size()) / cells;
 
   std::vector<Table> tables;
-  io::Json j = result_header("flow", sc.name, opt);
+  io::Json j = result_header("flow", sc.name, opt, sc.lattice.precision);
   j["porosity"] = porosity;
   j["solid_fraction"] = geo.type == "sphere_array" ? geo.solid_fraction : 1 - porosity;
   j["superficial_velocity"] = units.velocity_to_si(U_lu);
@@ -282,7 +283,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       n2 += ue * ue;
     }
     j["profile_l2_error"] = std::sqrt(e2 / n2);
-    write_csv(opt.out_dir / "profile.csv", prof);
+    out.write("profile.csv", [&](const std::filesystem::path& p) { write_csv(p, prof); });
     tables.push_back(std::move(prof));
     j["geometry"]["width"] = w;
     j["geometry"]["nodes"] = duct ? geo.nodes_per_side : geo.nodes_per_width;
@@ -295,7 +296,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       fc.rows.push_back({double(i), 2 * s.radius, s.centre[0], s.centre[1], s.centre[2], units.force_to_si(f[0]),
                          units.force_to_si(f[1]), units.force_to_si(f[2])});
     }
-    write_csv(opt.out_dir / "forces.csv", fc);
+    out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, fc); });
     tables.push_back(std::move(fc));
     j["geometry"]["file"] = geo.file.string();
     j["geometry"]["spheres"] = spheres.size();
@@ -305,7 +306,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   stages.add("output", 0.0);
   j["stages"] = stages.json();
   j["wall_time_s"] = total.seconds();
-  io::write_json(opt.out_dir / "result.json", j);
+  write_result(out, j);
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
   return {std::move(j), std::move(tables)};
 }

@@ -7,6 +7,7 @@
 
 #include "app/deposition.hpp"
 #include "app/drivers.hpp"
+#include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "dem/packing.hpp"
@@ -42,12 +43,14 @@ RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   const scene::PackingScene sc = scene::read_packing_scene(scene);
   if (!(sc.gravity.g > 0.0)) scene.fail("gravity.g", "must be > 0 for a deposition");
   scene.finish();
+  OutputDir out = claim_output(scene, opt);
   Progress progress(opt.quiet);
   std::vector<Table> tables;
 
   auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress, [&](const dem::Simulation& placed) {
     tables.push_back(spheres_table("initial_spheres", rows(placed)));
-    io::write_spheres_csv(opt.out_dir / "initial_spheres.csv", sphere_rows(tables.back()));
+    out.write("initial_spheres.csv",
+              [&](const std::filesystem::path& p) { io::write_spheres_csv(p, sphere_rows(tables.back())); });
     progress.line("packing '{}': {} grains, {:g}-{:g} mm, box {:g} x {:g} mm, initial top {:.4g} mm", sc.name,
                   sc.grains.count, sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.box.lx * 1e3, sc.box.ly * 1e3,
                   placed.top() * 1e3);
@@ -77,12 +80,7 @@ RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
     eta_max = std::max(eta_max, eta);
   }
 
-  io::Json j;
-  j["kind"] = "packing";
-  j["name"] = sc.name;
-  j["version"] = version();
-  j["commit"] = commit();
-  j["scene"] = scene.source();
+  io::Json j = result_header("packing", sc.name, opt, "double");
   j["converged"] = stages.back().relax.converged;
   j["porosity"] = pm.porosity;
   j["porosity_band"] = {{"z_min", pm.band_lo}, {"z_max", pm.band_hi}, {"rule", pm.band_rule}};
@@ -147,19 +145,21 @@ RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   for (const auto& s : stages) st.push_back(stage_json(s));
 
   tables.push_back(spheres_table("spheres", rows(sim)));
-  io::write_spheres_csv(opt.out_dir / "spheres.csv", sphere_rows(tables.back()));
+  out.write("spheres.csv", [&](const std::filesystem::path& p) { io::write_spheres_csv(p, sphere_rows(tables.back())); });
   std::vector<double> dvals(g.d.begin(), g.d.end()), vel, omega;
   for (std::size_t i = 0; i < g.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       vel.push_back(g.v[i][k]);
       omega.push_back(g.w[i][k]);
     }
-  io::write_points_vtp(opt.out_dir / "grains.vtp", sim.wrapped_positions(),
-                       {{"diameter", 1, dvals}, {"velocity", 3, vel}, {"angular_velocity", 3, omega}});
+  out.write("grains.vtp", [&](const std::filesystem::path& p) {
+    io::write_points_vtp(p, sim.wrapped_positions(),
+                         {{"diameter", 1, dvals}, {"velocity", 3, vel}, {"angular_velocity", 3, omega}});
+  });
   st.push_back({{"name", "measure_and_write"}, {"wall_time_s", sw_out.seconds()}, {"peak_memory_mib", peak_memory_mib()}});
   j["stages"] = st;
   j["wall_time_s"] = total.seconds();
-  io::write_json(opt.out_dir / "result.json", j);
+  write_result(out, j);
   progress.line("porosity {:.4f} (bulk band {:.3g}-{:.3g} mm), coordination {:.3f}, height {:.4g} mm, wrote {}",
                 pm.porosity, pm.band_lo * 1e3, pm.band_hi * 1e3, pm.coordination, height * 1e3, opt.out_dir.string());
   return {std::move(j), std::move(tables)};

@@ -22,6 +22,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   const scene::SchemeNames names = registered_schemes();
   const auto sc = scene::read_quick_scene(reader, names);
   reader.finish();
+  OutputDir out = claim_output(reader, opt);
   Progress progress(opt.quiet);
   std::vector<coupling::Stage> pre;
 
@@ -121,13 +122,13 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                           p.stress[k].sigma_zz / R.sigma_bottom_0, p.stress[k].weight_above, p.moving ? 1.0 : 0.0,
                           p.fitted ? 1.0 : 0.0});
     tables.push_back(spheres_table("spheres", rows));
-    io::write_spheres_csv(opt.out_dir / "spheres.csv", rows);
-    write_csv(opt.out_dir / "forces.csv", f);
-    write_csv(opt.out_dir / "stress.csv", s);
+    out.write("spheres.csv", [&](const std::filesystem::path& p) { io::write_spheres_csv(p, rows); });
+    out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, f); });
+    out.write("stress.csv", [&](const std::filesystem::path& p) { write_csv(p, s); });
     tables.push_back(std::move(f));
     tables.push_back(std::move(s));
   }
-  io::Json j = result_header("quick_condition", sc.name, opt);
+  io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
   j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;
@@ -215,7 +216,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     st.push_back({{"name", s.name}, {"wall_time_s", s.wall_time_s}, {"peak_memory_mib", s.peak_memory_mib}});
   j["stages"] = st;
   j["wall_time_s"] = total.seconds();
-  io::write_json(opt.out_dir / "result.json", j);
+  write_result(out, j);
   progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
                 "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f}); intersection/classical - 1 = {:+.2f} %",
                 R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,

@@ -10,6 +10,8 @@ std::string version() { return QS_VERSION; }
 
 std::string commit() { return QS_COMMIT; }
 
+int threads() { return omp_get_max_threads(); }
+
 std::string build_info() {
   // Both precisions are compiled into every build (lattice.precision picks one per run).
   return fmt::format("{}\ncommit {}\nbuild {} ({}), native tuning {} (QS_NATIVE)\nOpenMP threads {} (OMP_NUM_THREADS)\n"

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <string>
+#include <vector>
 
 namespace qs {
 
@@ -27,13 +28,20 @@ class Progress {
     last_ = now;
     std::fputs((fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
   }
-  // A warning is printed even when quiet: it changes what the user should trust.
+  // A warning is printed even when quiet: it changes what the user should trust. It is also
+  // kept (process-wide) so that result.json can list every warning of its run.
   template <class... A>
   static void warn(fmt::format_string<A...> f, A&&... a) {
-    std::fputs(("warning: " + fmt::format(f, std::forward<A>(a)...) + "\n").c_str(), stderr);
+    const std::string m = fmt::format(f, std::forward<A>(a)...);
+    record_warning(m);
+    std::fputs(("warning: " + m + "\n").c_str(), stderr);
   }
+  // The warnings printed since the last clear_warnings() (a run clears them when it starts).
+  static std::vector<std::string> warnings();
+  static void clear_warnings();
 
  private:
+  static void record_warning(const std::string& m);
   bool quiet_;
   double min_interval_;
   std::chrono::steady_clock::time_point last_{};

@@ -15,16 +15,31 @@ AccuracyPreset accuracy_preset(const std::string& name) {
 LatticeSpec read_lattice(const Reader& r, const SchemeNames& names) {
   LatticeSpec l;
   if (r.has("lattice.accuracy")) {
-    l.accuracy = accuracy_preset(r.choice("lattice.accuracy", {"fast", "balanced", "accurate"}));
+    std::string presets;
+    for (const char* p : {"fast", "balanced", "accurate"}) {
+      const auto a = accuracy_preset(p);
+      presets += fmt::format("{}{}: {}, {:g} ({:g} on packings)", presets.empty() ? "" : "; ", p, a.solid_boundary,
+                             a.nodes, a.nodes_packing);
+    }
+    const std::string meaning = fmt::format(
+        "a preset of lattice.solid_boundary and lattice.nodes_per_d_min from the measured trade-off ({})", presets);
+    l.accuracy = accuracy_preset(r.choice("lattice.accuracy", {"fast", "balanced", "accurate"}, Doc{meaning, "none"}));
     l.solid_boundary = l.accuracy.solid_boundary;
   }
-  l.collision = r.choice("lattice.collision", names.collision, l.collision);
-  l.tau = r.number("lattice.tau", l.tau, "", Range::above(0.5));
-  l.magic = r.number("lattice.magic", l.magic, "", Range::positive());
-  l.bulk_tau = r.number("lattice.bulk_tau", l.bulk_tau, "", Range::above(0.5));
-  l.solid_boundary = r.choice("lattice.solid_boundary", names.solid_boundary, l.solid_boundary);
-  l.pressure_boundary = r.choice("lattice.pressure_boundary", names.pressure_boundary, l.pressure_boundary);
-  l.precision = r.choice("lattice.precision", {"double", "float"}, l.precision);
+  l.collision = r.choice("lattice.collision", names.collision, l.collision,
+                         {"collision operator (`quicksand schemes` lists each with its order and caveats)"});
+  l.tau = r.number("lattice.tau", l.tau, "", Range::above(0.5),
+                   {"relaxation time in lattice units: sets dt = (tau - 1/2) dx^2 / (3 nu)"});
+  l.magic = r.number("lattice.magic", l.magic, "", Range::positive(),
+                     {"TRT magic parameter Lambda (3/16 puts a halfway wall exactly halfway)"});
+  l.bulk_tau = r.number("lattice.bulk_tau", l.bulk_tau, "", Range::above(0.5),
+                        {"relaxation time of the bulk (energy) moments, for the MRT operators"});
+  l.solid_boundary = r.choice("lattice.solid_boundary", names.solid_boundary, l.solid_boundary,
+                              {"scheme at the grains' surfaces", "halfway_bounce_back, or lattice.accuracy's"});
+  l.pressure_boundary = r.choice("lattice.pressure_boundary", names.pressure_boundary, l.pressure_boundary,
+                                 {"scheme at the inlet and outlet faces of a pressure drive"});
+  l.precision = r.choice("lattice.precision", {"double", "float"}, l.precision,
+                         {"floating point type of the populations (float halves the memory)"});
   return l;
 }
 
@@ -35,36 +50,52 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   s.lattice = read_lattice(r, names);
   s.run = read_run(r);
   auto& g = s.geometry;
-  g.type = r.choice("geometry.type", {"channel", "duct", "sphere_array", "packing"});
+  g.type = r.choice("geometry.type", {"channel", "duct", "sphere_array", "packing"},
+                    Doc{"what the fluid flows through: plates, a square duct, a periodic array of spheres, a packing file"});
+  // The resolution of the grains, in every kind under one name (the old names still read, with a warning).
+  const Doc nodes_doc{"lattice nodes per diameter of the smallest grain (of the spheres in an array)",
+                      "required, or lattice.accuracy's"};
   if (g.type == "channel") {
-    g.width = r.number("geometry.width", "m", Range::positive());
-    g.nodes_per_width = int(r.integer("geometry.nodes_per_width", Range::closed(2, 100000)));
-    g.length = r.number("geometry.length", g.width, "m", Range::positive());
+    g.width = r.number("geometry.width", "m", Range::positive(), {"gap between the plates (along x)"});
+    g.nodes_per_width = int(r.integer("geometry.nodes_per_width", Range::closed(2, 100000),
+                                      {"lattice nodes across the gap"}));
+    g.length = r.number("geometry.length", g.width, "m", Range::positive(),
+                        {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
   } else if (g.type == "duct") {
-    g.side = r.number("geometry.side", "m", Range::positive());
-    g.nodes_per_side = int(r.integer("geometry.nodes_per_side", Range::closed(2, 100000)));
-    g.length = r.number("geometry.length", g.side, "m", Range::positive());
+    g.side = r.number("geometry.side", "m", Range::positive(), {"side of the square section (x and y)"});
+    g.nodes_per_side = int(r.integer("geometry.nodes_per_side", Range::closed(2, 100000),
+                                     {"lattice nodes across a side"}));
+    g.length = r.number("geometry.length", g.side, "m", Range::positive(),
+                        {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
   } else if (g.type == "sphere_array") {
-    g.arrangement = r.choice("geometry.arrangement", {"sc", "bcc", "fcc"}, "sc");
+    g.arrangement = r.choice("geometry.arrangement", {"sc", "bcc", "fcc"}, "sc",
+                             {"the array's unit cell: simple, body-centred or face-centred cubic"});
     const double cmax = g.arrangement == "sc" ? M_PI / 6 : g.arrangement == "bcc" ? std::sqrt(3.0) * M_PI / 8
                                                                                    : std::sqrt(2.0) * M_PI / 6;
-    g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true});
-    g.diameter = r.number("geometry.diameter", "m", Range::positive());
+    g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true},
+                                {"volume fraction of the spheres (below touching: pi/6 sc, sqrt(3) pi/8 bcc, sqrt(2) pi/6 fcc)"});
+    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"diameter of the spheres"});
+    r.alias("geometry.nodes_per_diameter", "lattice.nodes_per_d_min");
     g.nodes_per_diameter = s.lattice.accuracy.nodes > 0
-                               ? r.number("geometry.nodes_per_diameter", s.lattice.accuracy.nodes, "", Range::closed(2, 10000))
-                               : r.number("geometry.nodes_per_diameter", "", Range::closed(2, 10000));
-    g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes");
+                               ? r.number("lattice.nodes_per_d_min", s.lattice.accuracy.nodes, "", Range::closed(2, 10000), nodes_doc)
+                               : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), nodes_doc);
+    g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
+                      {"shift of the spheres against the lattice (tests how the result depends on where the walls cut)"});
   } else {
-    g.file = r.path("geometry.file");
-    const auto b = r.numbers("geometry.box", "m", Range::positive());
+    g.file = r.path("geometry.file", {"spheres CSV (x,y,z,d in m, a header line), e.g. a packing run's spheres.csv"});
+    const auto b = r.numbers("geometry.box", "m", Range::positive(),
+                             {"the box [lx, ly, lz]; x and y periodic, z the drive (with a pressure drop, fluid layers above and below)"});
     if (b.size() != 3) r.fail("geometry.box", "expected [lx, ly, lz] in m, each > 0");
     g.box = {b[0], b[1], b[2]};
+    r.alias("geometry.nodes_per_d_min", "lattice.nodes_per_d_min");
     g.nodes_per_d_min = s.lattice.accuracy.nodes_packing > 0
-                            ? r.number("geometry.nodes_per_d_min", s.lattice.accuracy.nodes_packing, "", Range::closed(2, 10000))
-                            : r.number("geometry.nodes_per_d_min", "", Range::closed(2, 10000));
+                            ? r.number("lattice.nodes_per_d_min", s.lattice.accuracy.nodes_packing, "", Range::closed(2, 10000), nodes_doc)
+                            : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), nodes_doc);
   }
-  s.drive.pressure_drop = r.optional_number("drive.pressure_drop", "Pa", Range::non_negative());
-  s.drive.body_force = r.optional_number("drive.body_force", "N/m^3", Range::non_negative());
+  s.drive.pressure_drop = r.optional_number("drive.pressure_drop", "Pa", Range::non_negative(),
+                                            {"pressure difference across the domain along z (give this or drive.body_force)"});
+  s.drive.body_force = r.optional_number("drive.body_force", "N/m^3", Range::non_negative(),
+                                         {"body force density along z, in a periodic domain (give this or drive.pressure_drop)"});
   if (s.drive.pressure_drop.has_value() == s.drive.body_force.has_value())
     r.fail("drive", "give exactly one of pressure_drop (Pa) or body_force (N/m^3)");
   return s;

@@ -8,12 +8,13 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   QuickScene s;
   s.name = read_name(r, "quick_condition");
   if (r.has("grains.file")) {
-    s.grains_file = r.path("grains.file");
-    s.grains.density = r.number("grains.density", s.grains.density, "kg/m^3", Range::positive());
+    s.grains_file = r.path("grains.file", {"spheres CSV (x,y,z,d in m) of a packing used as it is, instead of depositing one",
+                                             "none (deposit grains.count grains)"});
+    s.grains.density = r.number("grains.density", s.grains.density, "kg/m^3", Range::positive(), {"grain density (quartz: 2600)"});
     if (r.has("grains.count"))
       r.fail("grains.count", "give either grains.file (a packing used as it is) or grains.count (deposit one), not both");
-    s.box.lx = r.number("box.lx", "m", Range::positive());
-    s.box.ly = r.number("box.ly", "m", Range::positive());
+    s.box.lx = r.number("box.lx", "m", Range::positive(), {"periodic box length along x (>= grains.d_max)"});
+    s.box.ly = r.number("box.ly", "m", Range::positive(), {"periodic box length along y (>= grains.d_max)"});
   } else {
     s.grains = read_grains(r);
     s.box = read_box(r, s.grains.d_max);
@@ -23,7 +24,8 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   s.gravity = read_gravity(r);
   if (!(s.gravity.g > 0)) r.fail("gravity.g", "must be > 0: the quick condition is a balance against weight");
   s.slices = read_slices(r);
-  s.sample_top = r.choice("sample.top", {"mean_surface", "highest_grain"}, s.sample_top);
+  s.sample_top = r.choice("sample.top", {"mean_surface", "highest_grain"}, s.sample_top,
+                          {"where the sample ends (its length dL): the mean free surface, as a lab measures it, or the top of the highest grain"});
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
   // TRT with halfway bounce-back: the steady state does not depend on tau at a fixed Lambda, so
@@ -37,28 +39,43 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   // The other schemes' walls move with tau: they keep tau = 1.
   if (!r.has("lattice.tau") && s.lattice.collision == "trt" && s.lattice.solid_boundary == "halfway_bounce_back")
     s.lattice.tau = kQuickTau;
+  r.set_default("lattice.tau", s.lattice.tau,
+                fmt::format("{:g} with TRT and halfway bounce-back, else {:g}", kQuickTau, LatticeSpec{}.tau));
   if (s.lattice.accuracy.nodes_packing > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes_packing;
-  s.nodes_per_d_min = r.number("lattice.nodes_per_d_min", s.nodes_per_d_min, "", Range::closed(2, 1000));
-  s.i_max = r.number("gradient.max", s.i_max, "", Range::positive());
-  s.i_steps = int(r.integer("gradient.steps", s.i_steps, Range::closed(3, 100000)));
-  s.i_ref = r.number("gradient.reference", s.i_ref, "", Range::non_negative());
-  if (r.has("gradient.linearity")) s.linearity = r.numbers("gradient.linearity", "x reference", Range::positive());
-  s.recompute_forces = r.boolean("gradient.recompute_forces", s.recompute_forces);
-  s.flow.max_steps = r.integer("flow.max_steps", 100000, Range::closed(1, 1e12));
+  const std::string nodes_default = fmt::format("{:g}, or lattice.accuracy's", QuickScene{}.nodes_per_d_min);
+  s.nodes_per_d_min = r.number("lattice.nodes_per_d_min", s.nodes_per_d_min, "", Range::closed(2, 1000),
+                               {"lattice nodes per diameter of the smallest grain", nodes_default});
+  s.i_max = r.number("gradient.max", s.i_max, "", Range::positive(), {"the ramp's largest hydraulic gradient i"});
+  s.i_steps = int(r.integer("gradient.steps", s.i_steps, Range::closed(3, 100000), {"gradients on the ramp, 0 to gradient.max"}));
+  s.i_ref = r.number("gradient.reference", s.i_ref, "", Range::non_negative(),
+                       {"gradient of the LBM solve that the ramp scales (0: automatic, small enough for Stokes flow)"});
+  s.linearity = r.numbers("gradient.linearity", s.linearity, "x reference", Range::positive(),
+                          {"extra LBM solves, as multiples of the reference gradient, that check the forces scale with it"});
+  s.recompute_forces = r.boolean("gradient.recompute_forces", s.recompute_forces,
+                                 {"solve the flow again at every gradient on the moved grains (slow) instead of scaling the reference"});
+  s.flow.max_steps = r.integer("flow.max_steps", 100000, Range::closed(1, 1e12), {"LBM steps at most per flow solve"});
   // The reference solve stops when the extrapolated distance to the steady state (the change per
   // window times r/(1 - r), r its decay per window; lbm/steady.hpp) of the total force and of every
   // grain's force is below flow.tolerance, relative (a grain's against the mean grain force), and
   // of the flux below 10x that. Until issue 14 it was the change of the total force and flux in one
   // window below 1e-5, which left ~1e-6 of the total force but 2.5e-3 of the worst grain's force
   // (paper scene, 8 nodes per d_min, tau 1; validation/steady_study.py).
-  s.flow.tolerance = r.number("flow.tolerance", 1e-4, "", Range::positive());
-  s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9));
-  s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000)));
-  s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive());
-  s.bulk_fraction = r.number("onset.bulk_fraction", s.bulk_fraction, "", Range{0.0, 1.0, true, true});
-  s.ramp_relax_steps = r.integer("onset.max_relax_steps", s.ramp_relax_steps, Range::closed(1, 1e12));
-  s.window_steps = r.integer("onset.window_steps", s.window_steps, Range::closed(1, 1e12));
-  s.bisection_steps = int(r.integer("onset.bisection_steps", s.bisection_steps, Range::closed(0, 30)));
+  s.flow.tolerance = r.number("flow.tolerance", 1e-4, "", Range::positive(),
+                               {"steady state: the extrapolated distance to it of the total force and of every grain's "
+                                "force, relative (of the flux: 10x this)"});
+  s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9), {"LBM steps between convergence checks (0: automatic)"});
+  s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000),
+                                    {"fluid layers between the sample and the pressure faces, below and above"}));
+  s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive(),
+                                {"a grain has moved when displaced by more than this"});
+  s.bulk_fraction = r.number("onset.bulk_fraction", s.bulk_fraction, "", Range{0.0, 1.0, true, true},
+                             {"the sample moves when this fraction of its grains has moved"});
+  s.ramp_relax_steps = r.integer("onset.max_relax_steps", s.ramp_relax_steps, Range::closed(1, 1e12),
+                                 {"DEM steps at most of one relaxation on the ramp"});
+  s.window_steps = r.integer("onset.window_steps", s.window_steps, Range::closed(1, 1e12),
+                             {"DEM steps over which motion is judged at each gradient"});
+  s.bisection_steps = int(r.integer("onset.bisection_steps", s.bisection_steps, Range::closed(0, 30),
+                                    {"bisections of the first moving step of the ramp, for the motion detector"}));
   return s;
 }
 

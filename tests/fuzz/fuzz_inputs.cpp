@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/spheres_csv.hpp"
 #include "lbm/schemes.hpp"
+#include "scene/catalog.hpp"
 #include "scene/common.hpp"
 #include "scene/flow_scene.hpp"
 #include "scene/packing_scene.hpp"
@@ -32,6 +33,7 @@ const qs::scene::SchemeNames& names() {
 
 void read_scene(const qs::scene::Reader& r) {
   const std::string kind = qs::scene::read_kind(r);
+  r.check_known(qs::scene::known_keys(qs::scene::key_reference(kind, names())));
   qs::scene::read_name(r, "unnamed");
   if (kind == "flow") qs::scene::read_flow_scene(r, names());
   else if (kind == "packing") qs::scene::read_packing_scene(r);

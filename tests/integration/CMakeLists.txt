@@ -12,3 +12,13 @@ add_subdirectory(stability)
 add_test(NAME determinism_threads COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_threads.py
          $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/determinism)
 set_tests_properties(determinism_threads PROPERTIES TIMEOUT 900)
+# Issue 18: the key reference is current, and every template runs as it is.
+add_test(NAME scene_reference_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keys/check_reference.py
+         $<TARGET_FILE:quicksand> ${PROJECT_SOURCE_DIR})
+add_test(NAME scene_templates_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/keys/check_templates.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/templates)
+set_tests_properties(scene_templates_run PROPERTIES TIMEOUT 600)
+# Issue 18: provenance in result.json, scene.resolved.toml reproduces the run, folders that cannot mix runs.
+add_test(NAME run_folder_provenance COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/outputs/check_outputs.py
+         $<TARGET_FILE:quicksand> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(run_folder_provenance PROPERTIES TIMEOUT 600)

@@ -56,7 +56,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # QS_CHECK_QUICK_DIR: check an existing run of the same scene instead (development only).
     out = Path(os.environ.get("QS_CHECK_QUICK_DIR", Path(tmp) / "q"))
     if "QS_CHECK_QUICK_DIR" not in os.environ:
-        r = subprocess.run([binary, "run", str(root / "scenes/quick/small-30.toml"), "--out", str(out), "--quiet"],
+        r = subprocess.run([binary, "run", str(root / "scenes/quick/small-30.toml"), "--out", str(out), "--quiet", "--overwrite"],
                            capture_output=True, text=True)
         if r.returncode != 0:
             print(r.stderr)

@@ -23,7 +23,7 @@ REORDERED_SUM = 1e-12
 
 def run(qs, scene, out, threads, extra=()):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_DYNAMIC="false")
-    cmd = [qs, "run", str(scene), "--out", str(out), "--quiet", *extra]
+    cmd = [qs, "run", str(scene), "--out", str(out), "--quiet", "--overwrite", *extra]
     p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900)
     if p.returncode != 0:
         sys.exit(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")

@@ -19,7 +19,7 @@ ZICK_HOMSY_C0125 = 4.292  # K for the sc array at solid fraction 0.125 (Zick & H
 
 
 def run(binary, scene, sets, out):
-    cmd = [binary, "run", scene, "--out", out, "--quiet"]
+    cmd = [binary, "run", scene, "--out", out, "--quiet", "--overwrite"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
@@ -47,11 +47,11 @@ kinematic_viscosity = 1.0e-6
 [lattice]
 collision = "trt"
 tau = 1.0
+nodes_per_d_min = 8
 [geometry]
 type = "packing"
 file = "{csv}"
 box = [{box[0]:.9g}, {box[1]:.9g}, {box[2]:.9g}]
-nodes_per_d_min = 8
 [drive]
 {extra if extra else "body_force = 10.0"}
 [run]
@@ -183,23 +183,23 @@ def main():
          finite_profile(1e-6)),
         # Staircase spheres of 3-4 nodes have no convergence order; measured +6.3% and +9.6% (TRT,
         # halfway bounce-back): the bound 15% is that plus half again, and catches a wrong sign or a blow-up.
-        ("sc_3_nodes", sc, {"geometry.nodes_per_diameter": 3}, bounded("drag_K", ZICK_HOMSY_C0125, 0.15)),
-        ("sc_4_nodes", sc, {"geometry.nodes_per_diameter": 4}, bounded("drag_K", ZICK_HOMSY_C0125, 0.15)),
+        ("sc_3_nodes", sc, {"lattice.nodes_per_d_min": 3}, bounded("drag_K", ZICK_HOMSY_C0125, 0.15)),
+        ("sc_4_nodes", sc, {"lattice.nodes_per_d_min": 4}, bounded("drag_K", ZICK_HOMSY_C0125, 0.15)),
         # Needs app::refuse_zero_drive called in run_flow.cpp (without it: exit 1, "non-finite value
         # in result at 'drag_K'", which does not name the key).
-        ("zero_drive", sc, {"geometry.nodes_per_diameter": 6, "drive.pressure_drop": 0.0},
+        ("zero_drive", sc, {"lattice.nodes_per_d_min": 6, "drive.pressure_drop": 0.0},
          expect_exit(2, "drive.pressure_drop")),
     ]
     cases += [
         # Under 3 nodes a grain is 1-8 voxels: measured K = 0.70 at 1.9 nodes (-84%), 3.06 at 2.5
         # (-29%): refused by the guard, naming the key.
-        ("sc_2_nodes_refused", sc, {"geometry.nodes_per_diameter": 2}, expect_exit(2, "geometry.nodes_per_diameter")),
+        ("sc_2_nodes_refused", sc, {"lattice.nodes_per_d_min": 2}, expect_exit(2, "lattice.nodes_per_d_min")),
         # A sphere cut by the periodic boundary: a shift by whole nodes (6 of the 13-node cell moves
         # the centre from the cell's middle to its corner, cut by all three periodic faces) is an
         # exact symmetry of the lattice problem; only the order of sums changes. Bound 1e-9
         # relative (measured 2.5e-15); a wrong periodic image in voxelization, links or forces
         # shifts K by O(1/N) ~ 10%.
-        ("sc_cut_by_periodic_faces", sc, {"geometry.nodes_per_diameter": 8, "geometry.offset": "[6.0, 6.0, 6.0]"},
+        ("sc_cut_by_periodic_faces", sc, {"lattice.nodes_per_d_min": 8, "geometry.offset": "[6.0, 6.0, 6.0]"},
          bounded("drag_K", None, 1e-9)),
     ]
     results = []
@@ -233,7 +233,7 @@ def main():
         report("mach_channel", ok, text)
     # sc array at 8 nodes (periodic, the pressure drop applied as a body force): drag K against the
     # same array at Ma 0.01 (the staircase's own -6.5% is not a Mach error).
-    for ok, text in mach_sweep(binary, tmp, "mach_sc", sc, {"geometry.nodes_per_diameter": 8}, 1e-4,
+    for ok, text in mach_sweep(binary, tmp, "mach_sc", sc, {"lattice.nodes_per_d_min": 8}, 1e-4,
                                lambda r, ref: r["drag_K"] / ref["drag_K"] - 1):
         report("mach_sc", ok, text)
 
@@ -264,10 +264,10 @@ def main():
         out.append((es <= 1.24 / 4 + 1.24 / 6, f"ratio5: small grains F_z, worst {es:.2%} (bound 52%)"))
         ek = r4["permeability"] / r6["permeability"] - 1
         out.append((abs(ek) <= 1.24 / 4 + 1.24 / 6, f"ratio5: permeability {ek:+.2%} (bound 52%)"))
-        out.append((warned(got["4"][1], "geometry.nodes_per_d_min"), "ratio5: under-resolution warning names the key"))
+        out.append((warned(got["4"][1], "lattice.nodes_per_d_min"), "ratio5: under-resolution warning names the key"))
         return out
 
-    for ok, text in group(binary, tmp, "ratio5", [(str(n), ratio, dict(pk, **{"geometry.nodes_per_d_min": n}))
+    for ok, text in group(binary, tmp, "ratio5", [(str(n), ratio, dict(pk, **{"lattice.nodes_per_d_min": n}))
                                                   for n in (4, 6)], judge_ratio):
         report("size_ratio_5", ok, text)
 
@@ -292,8 +292,8 @@ def main():
         out.append((abs(e) <= 0.125, f"overlap 1% vs touching: F_z {e:+.2e} (bound 12.5%)"))
         return out
 
-    for ok, text in group(binary, tmp, "pair", [("touch", pair("touch", 1.0), dict(pk, **{"geometry.nodes_per_d_min": 8})),
-                                                ("overlap", pair("overlap", 0.99), dict(pk, **{"geometry.nodes_per_d_min": 8}))],
+    for ok, text in group(binary, tmp, "pair", [("touch", pair("touch", 1.0), dict(pk, **{"lattice.nodes_per_d_min": 8})),
+                                                ("overlap", pair("overlap", 0.99), dict(pk, **{"lattice.nodes_per_d_min": 8}))],
                           judge_touch):
         report("touching_overlapping", ok, text)
 
@@ -315,8 +315,8 @@ def main():
 
     thp = write_packing(tmp, "throat_p", [(4 * dx, 4 * dx, 6 * dx, d), (13 * dx, 4 * dx, 6 * dx, d)],
                         (18 * dx, 8 * dx, 12 * dx), "pressure_drop = 1.0e-4")
-    for ok, text in group(binary, tmp, "throat", [("body force", throat, dict(pk, **{"geometry.nodes_per_d_min": 8})),
-                                                  ("pressure", thp, {"geometry.nodes_per_d_min": 8})], judge_throat):
+    for ok, text in group(binary, tmp, "throat", [("body force", throat, dict(pk, **{"lattice.nodes_per_d_min": 8})),
+                                                  ("pressure", thp, {"lattice.nodes_per_d_min": 8})], judge_throat):
         report("one_node_throat", ok, text)
 
     # ---- A solid layer of overlapping grains spans the box between the pressure faces. Without
@@ -325,7 +325,7 @@ def main():
     if True:
         sp = [((i + 0.5) * 0.5e-3, (j + 0.5) * 0.5e-3, 1.5e-3, 0.8e-3) for i in range(4) for j in range(4)]
         blocked = write_packing(tmp, "blocked", sp, (2e-3, 2e-3, 3e-3), "pressure_drop = 1.0e-3")
-        rc, err, res = run(binary, blocked, {"geometry.nodes_per_d_min": 8, "run.max_steps": 2000}, os.path.join(tmp, "blocked"))
+        rc, err, res = run(binary, blocked, {"lattice.nodes_per_d_min": 8, "run.max_steps": 2000}, os.path.join(tmp, "blocked"))
         ok, text = expect_exit(2, "no fluid path", "geometry.file")(rc, err, res)
         report("no_fluid_path", ok, text)
     return 0 if all(r[1] for r in results) else 1

@@ -32,7 +32,7 @@ def schemes(binary):
 
 
 def run(binary, scene, sets, out):
-    cmd = [binary, "run", os.path.join(ROOT, scene), "--out", out, "--quiet"]
+    cmd = [binary, "run", os.path.join(ROOT, scene), "--out", out, "--quiet", "--overwrite"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
@@ -62,7 +62,7 @@ def main():
     # factory builds it (unknown: exit 1), and it reproduces halfway bounce-back, which it copies,
     # to round-off: 1e-12 relative covers reordered sums, not a different scheme (the 8-node sc
     # drag of bouzidi differs from halfway's by ~10 %).
-    sets = {"geometry.nodes_per_diameter": 8, "lattice.tau": 5.0, "run.tolerance": 1e-7}
+    sets = {"lattice.nodes_per_d_min": 8, "lattice.tau": 5.0, "run.tolerance": 1e-7}
     rc1, err1, r1 = run(extra, "scenes/flow/sc-0125.toml", dict(sets, **{"lattice.solid_boundary": NAME}),
                         os.path.join(tmp, "sc-test"))
     rc0, err0, r0 = run(extra, "scenes/flow/sc-0125.toml", dict(sets, **{"lattice.solid_boundary": "halfway_bounce_back"}),

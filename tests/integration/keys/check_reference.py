@@ -1,0 +1,20 @@
+"""docs/scene-reference.md is what `quicksand keys --markdown` prints now (issue 18): the key
+reference is generated from the scene readers, and this fails as soon as the committed page is stale.
+
+    check_reference.py QUICKSAND ROOT
+"""
+import difflib
+import subprocess
+import sys
+from pathlib import Path
+
+binary, root = sys.argv[1], Path(sys.argv[2])
+page = root / "docs" / "scene-reference.md"
+now = subprocess.run([binary, "keys", "--markdown"], check=True, capture_output=True, text=True).stdout
+committed = page.read_text() if page.exists() else ""
+if now != committed:
+    sys.stdout.writelines(difflib.unified_diff(committed.splitlines(True), now.splitlines(True),
+                                               str(page), "quicksand keys --markdown", n=1))
+    print(f"\n{page} is stale: regenerate it with\n  {binary} keys --markdown > docs/scene-reference.md")
+    sys.exit(1)
+print(f"{page.name}: current ({len(now.splitlines())} lines)")
