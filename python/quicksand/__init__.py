@@ -21,7 +21,7 @@ from pathlib import Path
 from . import _quicksand
 from ._quicksand import DivergenceError, InputError
 
-__all__ = ["run", "Result", "schemes", "version", "commit", "build_info", "InputError", "DivergenceError",
+__all__ = ["run", "Result", "schemes", "keys", "template", "version", "commit", "build_info", "InputError", "DivergenceError",
            "__version__"]
 
 InputError.__module__ = __name__
@@ -51,6 +51,17 @@ def schemes() -> list[dict]:
     """The registered collision operators, solid and pressure boundaries (`quicksand schemes`):
     one dict per scheme with kind, name, order, summary, reference and caveats."""
     return _quicksand.schemes()
+
+
+def keys(kind: str = "", markdown: bool = False) -> str:
+    """Every scene key with its unit, default, range and meaning (`quicksand keys [KIND]`; markdown:
+    docs/scene-reference.md's text). kind: flow, packing, quick_condition, or "" for all."""
+    return _quicksand.keys(kind, bool(markdown))
+
+
+def template(kind: str) -> str:
+    """An annotated scene of that kind that runs as is (`quicksand template KIND`)."""
+    return _quicksand.template(kind)
 
 
 class Result(dict):

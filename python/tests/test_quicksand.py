@@ -252,6 +252,14 @@ def test_schemes_match_cli():
     assert {"bgk", "trt", "halfway_bounce_back", "bouzidi", "zou_he"} <= {s["name"] for s in mod}
 
 
+def test_keys_and_template_match_cli():
+    for args, text in ((["keys"], quicksand.keys()), (["keys", "--markdown"], quicksand.keys(markdown=True)),
+                       (["template", "packing"], quicksand.template("packing"))):
+        assert subprocess.run([str(CLI), *args], check=True, capture_output=True, text=True).stdout == text
+    with pytest.raises(quicksand.InputError, match="unknown scene kind 'sand'"):
+        quicksand.template("sand")
+
+
 def test_version_matches_cli():
     out = subprocess.run([str(CLI), "--version"], check=True, capture_output=True, text=True).stdout
     assert out.split()[:2] == ["quicksand", quicksand.__version__]
