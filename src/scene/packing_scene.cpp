@@ -85,7 +85,7 @@ RelaxSpec read_relax(const Reader& r) {
   s.unbalanced_force_ratio = r.number("relax.unbalanced_force_ratio", s.unbalanced_force_ratio, "", Range::positive(),
                                       {"at rest when the mean unbalanced force / mean contact force is below this"});
   s.kinetic_ratio = r.number("relax.kinetic_ratio", s.kinetic_ratio, "", Range::positive(),
-                             {"and the kinetic energy per grain / (m g d) below this"});
+                             {"at rest also needs the kinetic energy per grain / (m g d) below this"});
   s.max_steps = r.integer("relax.max_steps", s.max_steps, Range::closed(1, 1e12), {"DEM steps at most per relaxation stage"});
   s.check_every = r.integer("relax.check_every", s.check_every, Range::closed(1, 1e9), {"DEM steps between checks for rest"});
   return s;
