@@ -14,7 +14,7 @@ inline constexpr const char* kManifest = ".quicksand-files";  // what this folde
 
 class OutputDir {
  public:
-  // inputs: the files the scene reads; overwriting refuses to delete one of them.
+  // inputs: the scene file and the files it reads; overwriting refuses to delete one of them.
   OutputDir(std::filesystem::path dir, bool overwrite, const std::vector<std::filesystem::path>& inputs);
   const std::filesystem::path& path() const { return dir_; }
   // Writes name (relative to the folder) through write(temporary path), then renames it into place.

@@ -36,7 +36,9 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
 // After the scene is read and checked: the output folder (refused if it holds another run's
 // files, unless --overwrite) and scene.resolved.toml, the scene as this run uses it.
 inline OutputDir claim_output(const scene::Reader& reader, const RunOptions& opt) {
-  OutputDir out(opt.out_dir, opt.overwrite, reader.input_paths());
+  std::vector<std::filesystem::path> inputs = reader.input_paths();
+  if (!opt.scene_path.empty() && opt.scene_path.front() != '<') inputs.emplace_back(opt.scene_path);  // not "<dict>"
+  OutputDir out(opt.out_dir, opt.overwrite, inputs);
   std::string header = fmt::format(
       "# {} as run by quicksand {} ({}): every key with the value used, defaults and --set overrides\n"
       "# included; `quicksand run` on this file reproduces the run.\n",

@@ -131,5 +131,10 @@ p = run([str(root / "scenes/quick/fcc-30.toml"), "--out", str(pk), "--overwrite"
 check(p.returncode == 2 and "is this scene's input" in p.stderr and (pk / "spheres.csv").exists(),
       f"--overwrite refuses to delete the scene's input: {p.stderr.strip()}")
 
+# ... nor the scene file itself (a run of a folder's scene.resolved.toml into that folder)
+p = run([str(out / "scene.resolved.toml"), "--out", str(out), "--overwrite", "--quiet"])
+check(p.returncode == 2 and "scene.resolved.toml is this scene's input" in p.stderr
+      and (out / "scene.resolved.toml").exists(), f"--overwrite refuses to delete the scene file: {p.stderr.strip()}")
+
 print(f"\n{len(failures)} failed" if failures else "\nall passed")
 sys.exit(1 if failures else 0)
