@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 // What runs wrote before folders had a manifest (and what every run writes): a folder holding one
 // of these without a manifest still holds an earlier run's results.
 const std::vector<std::string>& legacy_names() {
-  static const std::vector<std::string> n{"result.json", "scene.resolved.toml", "profile.csv", "forces.csv",
+  static const std::vector<std::string> n{"result.json", kResolvedScene, "profile.csv", "forces.csv",
                                           "stress.csv",  "spheres.csv",         "initial_spheres.csv", "grains.vtp"};
   return n;
 }
@@ -57,11 +57,10 @@ std::vector<std::string> owned_files(const fs::path& dir) {
 OutputDir::OutputDir(fs::path dir, bool overwrite, const std::vector<fs::path>& inputs) : dir_(std::move(dir)) {
   const std::vector<std::string> old = owned_files(dir_);
   std::error_code ec;
-  const bool has_manifest = fs::exists(dir_ / kManifest, ec);
-  if ((!old.empty() || has_manifest) && !overwrite) {
+  const bool results = std::any_of(old.begin(), old.end(), [](const std::string& n) { return n != kResolvedScene; });
+  if (results && !overwrite) {
     std::vector<std::string> shown(old.begin(), old.begin() + std::ptrdiff_t(std::min<std::size_t>(old.size(), 4)));
     if (old.size() > shown.size()) shown.push_back("...");
-    if (shown.empty()) shown.push_back(kManifest);
     throw InputError(fmt::format("--out {}: holds another run's files ({}); pass --overwrite to replace them "
                                  "(only quicksand's files are deleted), or choose another folder",
                                  dir_.string(), fmt::join(shown, ", ")));

@@ -11,6 +11,9 @@
 namespace qs::app {
 
 inline constexpr const char* kManifest = ".quicksand-files";  // what this folder's run wrote, a name a line
+// Written first, when the run starts: alone in a folder it is a run that stopped before any result
+// (bad input found late, a crash), which the next run replaces without --overwrite.
+inline constexpr const char* kResolvedScene = "scene.resolved.toml";
 
 class OutputDir {
  public:

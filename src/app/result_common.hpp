@@ -26,7 +26,7 @@ inline io::Json result_header(const std::string& kind, const std::string& name, 
   j["version"] = version();
   j["commit"] = commit();
   j["scene"] = opt.scene_path;
-  j["scene_resolved"] = "scene.resolved.toml";
+  j["scene_resolved"] = kResolvedScene;
   j["command"] = opt.command;
   j["threads"] = threads();
   j["precision"] = precision;
@@ -44,7 +44,7 @@ inline OutputDir claim_output(const scene::Reader& reader, const RunOptions& opt
       "# included; `quicksand run` on this file reproduces the run.\n",
       opt.scene_path, version(), commit());
   for (const auto& s : opt.sets) header += fmt::format("# --set {}\n", s);
-  out.write("scene.resolved.toml", [&](const std::filesystem::path& p) {
+  out.write(kResolvedScene, [&](const std::filesystem::path& p) {
     std::ofstream f(p);
     f << reader.resolved_toml(header);
     if (!f) throw std::runtime_error("cannot write " + p.string());

@@ -111,6 +111,16 @@ check(p.returncode == 0, f"--overwrite runs ({p.stderr.strip()[:200]})")
 check((out / "notes.txt").read_text() == "mine\n", "--overwrite keeps a file that is not quicksand's")
 check(not (out / "spheres.csv").exists(), "--overwrite deletes an earlier run's spheres.csv (no mixed folder)")
 
+# ---- a run that stopped before any result (bad input found after the folder was claimed: a
+# grain outside the box) leaves its scene.resolved.toml alone, which the next run replaces
+bad = work / "bad"
+(work / "far.csv").write_text("x,y,z,d\n0.01,0.0005,0.0005,0.0004\n")
+p = run([str(root / "validation/bad_input/packing.toml"), "--out", str(bad), "--set", f"geometry.file=\"{work / 'far.csv'}\""])
+check(p.returncode == 2 and "outside the box" in p.stderr and not (bad / "result.json").exists()
+      and (bad / "scene.resolved.toml").exists(), f"bad input found late: exit 2, scene.resolved.toml alone ({p.stderr.strip()[:120]})")
+p = run([str(root / "validation/bad_input/packing.toml"), "--out", str(bad), "--quiet"])
+check(p.returncode == 0, f"the next run needs no --overwrite for a folder without results ({p.stderr.strip()[:160]})")
+
 # ---- packing (CSV files, grains.vtp) and a quick condition from a grains file
 pk = work / "pk"
 p = run([str(root / "scenes/packing/small-60.toml"), "--out", str(pk), "--quiet", "--set", "grains.count=20"])
