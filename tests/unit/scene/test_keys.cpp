@@ -3,6 +3,7 @@
 // scene.resolved.toml reads back as the same scene.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/error.hpp"
@@ -170,4 +171,31 @@ TEST(Keys, ResolvedNumbersReadBackToTheSameDouble) {
   EXPECT_EQ(back.number("a.z", 1.0, "", Range::any()), z);
   EXPECT_EQ(back.number("a.w", 1.0, "", Range::any()), w);
   EXPECT_NE(r.resolved_toml().find("y = 3.0"), std::string::npos);  // a float stays a float in TOML
+}
+
+// Every scene of the repository passes the check with its current key names: the catalog's
+// variants reach every branch these scenes take (else a valid key would be refused as unknown).
+TEST(Keys, EveryRepositorySceneUsesKnownCurrentKeys) {
+  namespace fs = std::filesystem;
+  const fs::path root = QS_SOURCE_DIR;
+  int scenes = 0;
+  for (const char* dir : {"scenes", "validation", "bench", "tests/integration"})
+    for (const auto& f : fs::recursive_directory_iterator(root / dir)) {
+      const auto name = f.path().filename().string();
+      if (f.path().extension() != ".toml" || name == "case.toml") continue;
+      // validation/bad_input's broken scenes are broken on purpose
+      if (name == "bad_syntax.toml" || name.rfind("typo_", 0) == 0) continue;
+      auto r = Reader::from_file(f.path());
+      if (!r.has("kind")) continue;  // not a scene
+      qs::Progress::clear_warnings();
+      const std::string kind = read_kind(r);
+      EXPECT_NO_THROW({
+        r.check_known(known_keys(key_reference(kind, kNames)));
+        read_kind_scene(r, kind, kNames);
+        r.finish();
+      }) << f.path();
+      EXPECT_TRUE(qs::Progress::warnings().empty()) << f.path() << ": " << qs::Progress::warnings().front();
+      ++scenes;
+    }
+  EXPECT_GE(scenes, 15);
 }
