@@ -115,10 +115,9 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
                                  sc.lattice.precision);
   const double limit = memory_limit_bytes(opt.max_memory_gib);
   const bool channel = geo.type == "channel" || geo.type == "duct";
-  const std::string res_key = geo.type == "channel"        ? "geometry.nodes_per_width"
-                              : geo.type == "duct"         ? "geometry.nodes_per_side"
-                              : geo.type == "sphere_array" ? "geometry.nodes_per_diameter"
-                                                           : "geometry.nodes_per_d_min";
+  const std::string res_key = geo.type == "channel" ? "geometry.nodes_per_width"
+                              : geo.type == "duct"  ? "geometry.nodes_per_side"
+                                                    : "lattice.nodes_per_d_min";
   const double resolution = geo.type == "channel"        ? geo.nodes_per_width
                             : geo.type == "duct"         ? geo.nodes_per_side
                             : geo.type == "sphere_array" ? geo.nodes_per_diameter
@@ -145,6 +144,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
     return {};
   }
   refuse_oversize_lattice(sc.name, plan, limit, res_key, resolution);
+  OutputDir out = claim_output(reader, opt);
   const bool want_q = sc.lattice.solid_boundary != "halfway_bounce_back";
   lbm::DomainSpec domain = coupling::sphere_domain(spheres, grid, fx, fy, fz, want_q);
   if (fz == lbm::Face::pressure)
@@ -193,9 +193,9 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   warn_if_high_mach(sc.name, {std::abs(G_lu), units.nu_lu(), char_length / grid.dx, double(topo.size()) / double(topo.cells()),
                               geo.type == "channel" || geo.type == "duct"});
   if (geo.type == "sphere_array")
-    warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "geometry.nodes_per_diameter");
+    warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   else if (geo.type == "packing")
-    warn_if_underresolved(sc.name, geo.nodes_per_d_min, sc.lattice.solid_boundary, "geometry.nodes_per_d_min");
+    warn_if_underresolved(sc.name, geo.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   if (fz == lbm::Face::pressure) {
     const double drho = 3 * dp_lu;
     solver->set_pressure_densities(1 + drho / 2, 1 - drho / 2);
@@ -236,7 +236,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const double porosity = double(topo.size()) / cells;
 
   std::vector<Table> tables;
-  io::Json j = result_header("flow", sc.name, opt);
+  io::Json j = result_header("flow", sc.name, opt, sc.lattice.precision);
   j["porosity"] = porosity;
   j["solid_fraction"] = geo.type == "sphere_array" ? geo.solid_fraction : 1 - porosity;
   j["superficial_velocity"] = units.velocity_to_si(U_lu);
@@ -323,7 +323,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       n2 += ue * ue;
     }
     j["profile_l2_error"] = std::sqrt(e2 / n2);
-    write_csv(opt.out_dir / "profile.csv", prof);
+    out.write("profile.csv", [&](const std::filesystem::path& p) { write_csv(p, prof); });
     tables.push_back(std::move(prof));
     j["geometry"]["width"] = w;
     j["geometry"]["nodes"] = duct ? geo.nodes_per_side : geo.nodes_per_width;
@@ -336,7 +336,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       fc.rows.push_back({double(i), 2 * s.radius, s.centre[0], s.centre[1], s.centre[2], units.force_to_si(f[0]),
                          units.force_to_si(f[1]), units.force_to_si(f[2])});
     }
-    write_csv(opt.out_dir / "forces.csv", fc);
+    out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, fc); });
     tables.push_back(std::move(fc));
     j["geometry"]["file"] = geo.file.string();
     j["geometry"]["spheres"] = spheres.size();
@@ -346,7 +346,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   stages.add("output", 0.0);
   j["stages"] = stages.json();
   j["wall_time_s"] = total.seconds();
-  io::write_json(opt.out_dir / "result.json", j);
+  write_result(out, j);
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
   return {std::move(j), std::move(tables)};
 }

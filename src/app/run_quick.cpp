@@ -103,6 +103,12 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
       throw InputError(fmt::format("--resume: the checkpoint in {} was written for another scene or other --set values; "
                                    "resume with the same scene and --set, or run without --resume",
                                    opt.out_dir.string()));
+  }
+  // A resume replaces what the interrupted run left (its checkpoint is not among the files cleared).
+  RunOptions claim = opt;
+  claim.overwrite = opt.overwrite || opt.resume;
+  OutputDir out = claim_output(reader, claim);
+  if (opt.resume) {
     for (std::size_t k = 0; k < ck.d.size(); ++k) grains.add(Vec3(ck.x[k], ck.y[k], ck.z[k]), ck.d[k], sc.grains.density);
     progress.line("quick condition '{}': resumed from {} ({} grains{})", sc.name, checkpoint_path(opt.out_dir).string(),
                   ck.d.size(), ck.reference ? fmt::format(", the reference solve at step {}", ck.reference->done) : "");
@@ -211,13 +217,13 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                           p.stress[k].sigma_zz / R.sigma_bottom_0, p.stress[k].weight_above, p.moving ? 1.0 : 0.0,
                           p.fitted ? 1.0 : 0.0});
     tables.push_back(spheres_table("spheres", rows));
-    io::write_spheres_csv(opt.out_dir / "spheres.csv", rows);
-    write_csv(opt.out_dir / "forces.csv", f);
-    write_csv(opt.out_dir / "stress.csv", s);
+    out.write("spheres.csv", [&](const std::filesystem::path& p) { io::write_spheres_csv(p, rows); });
+    out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, f); });
+    out.write("stress.csv", [&](const std::filesystem::path& p) { write_csv(p, s); });
     tables.push_back(std::move(f));
     tables.push_back(std::move(s));
   }
-  io::Json j = result_header("quick_condition", sc.name, opt);
+  io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
   j["resumed"] = opt.resume;
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
@@ -310,7 +316,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     st.push_back({{"name", s.name}, {"wall_time_s", s.wall_time_s}, {"peak_memory_mib", s.peak_memory_mib}});
   j["stages"] = st;
   j["wall_time_s"] = total.seconds();
-  io::write_json(opt.out_dir / "result.json", j);
+  write_result(out, j);
   std::filesystem::remove(checkpoint_path(opt.out_dir));  // the run is complete: nothing to resume
   progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
                 "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f}); intersection/classical - 1 = {:+.2f} %",

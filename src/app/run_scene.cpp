@@ -7,20 +7,41 @@
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/progress.hpp"
+#include "scene/catalog.hpp"
 #include "scene/common.hpp"
 
 namespace qs::app {
 
+namespace {
+
+// What an interrupted run did, as it printed it (no figure of an unfinished stage); renamed into
+// place like every result.json.
+void write_partial_result(const std::string& kind, const RunOptions& opt, const Interrupted& e, double seconds) {
+  io::Json j = result_header(kind, opt.scene_name, opt, "");
+  j.erase("precision");
+  j["complete"] = false;
+  j["interrupted_by"] = e.signal_name();
+  j["wall_time_s"] = seconds;
+  j["progress"] = progress_lines();
+  j["warnings"] = Progress::warnings();
+  const auto tmp = opt.out_dir / ".result.json.tmp";
+  io::write_json(tmp, j);
+  std::filesystem::rename(tmp, opt.out_dir / "result.json");
+}
+
+}  // namespace
+
 RunOutput run_scene(const scene::Reader& reader, RunOptions opt) {
   const std::string kind = scene::read_kind(reader);
-  opt.scene_name = scene::read_name(reader, "unnamed");
+  // Before any key is read: a typo is reported as one, not as the required key it leaves missing.
+  reader.check_known(scene::known_keys(scene::key_reference(kind, registered_schemes())));
+  Progress::clear_warnings();
+  opt.scene_name = scene::read_name(reader, kind);
   if (opt.out_dir.empty()) opt.out_dir = std::filesystem::path("out") / opt.scene_name;
   // Before any long work: a run that cannot write its results should not start.
-  std::error_code ec;
   if (std::filesystem::exists(opt.out_dir) && !std::filesystem::is_directory(opt.out_dir))
     throw InputError(fmt::format("--out {}: is a file, not a folder; give a folder for the results", opt.out_dir.string()));
-  if (!opt.dry_run) std::filesystem::create_directories(opt.out_dir, ec);
-  if (ec) throw InputError(fmt::format("--out {}: cannot create the folder ({})", opt.out_dir.string(), ec.message()));
   if (opt.resume && kind != "quick_condition")
     throw InputError(fmt::format("--resume: only a quick condition writes checkpoints; this scene is kind = \"{}\"", kind));
   Stopwatch total;
@@ -29,13 +50,7 @@ RunOutput run_scene(const scene::Reader& reader, RunOptions opt) {
     if (kind == "packing") return run_packing(reader, opt);
     return run_quick(reader, opt);
   } catch (const Interrupted& e) {
-    // What was done, as the run printed it; no figure of an unfinished stage.
-    io::Json j = result_header(kind, opt.scene_name, opt);
-    j["complete"] = false;
-    j["interrupted_by"] = e.signal_name();
-    j["wall_time_s"] = total.seconds();
-    j["progress"] = progress_lines();
-    io::write_json(opt.out_dir / "result.json", j);
+    if (std::filesystem::is_directory(opt.out_dir)) write_partial_result(kind, opt, e, total.seconds());
     throw;
   }
 }

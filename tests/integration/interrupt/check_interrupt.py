@@ -21,7 +21,7 @@ def interrupt(name, scene, sig, marker, sets=()):
     d = out / name
     d.mkdir(parents=True, exist_ok=True)
     (d / "result.json").unlink(missing_ok=True)
-    cmd = [qs, "run", str(scene), "--out", str(d)] + [a for s in sets for a in ("--set", s)]
+    cmd = [qs, "run", str(scene), "--out", str(d), "--overwrite"] + [a for s in sets for a in ("--set", s)]
     p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
     seen, t0 = [], time.monotonic()
     for line in p.stderr:

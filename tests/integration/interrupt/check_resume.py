@@ -15,12 +15,12 @@ qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
 SCENE = ROOT / "scenes/quick/small-30.toml"
 SETS = ["--set", "flow.tolerance=1e-7", "--set", "gradient.steps=6"]
 # what differs by design: timings, and the record of the resume itself (checked below)
-TIMING = {"wall_time_s", "peak_memory_mib", "resumed", "lbm_steps_this_run", "resumed_at_step"}
+TIMING = {"wall_time_s", "peak_memory_mib", "resumed", "lbm_steps_this_run", "resumed_at_step", "command"}
 
 
 def run(d, *extra):
     d.mkdir(parents=True, exist_ok=True)
-    p = subprocess.run([qs, "run", str(SCENE), "--out", str(d), "--quiet", *SETS, *extra], capture_output=True, text=True,
+    p = subprocess.run([qs, "run", str(SCENE), "--out", str(d), "--quiet", "--overwrite", *SETS, *extra], capture_output=True, text=True,
                        timeout=600)
     return p.returncode, p.stderr
 
@@ -43,7 +43,7 @@ cut = out / "interrupted"
 cut.mkdir(parents=True, exist_ok=True)
 for f in cut.iterdir():
     f.unlink()
-p = subprocess.Popen([qs, "run", str(SCENE), "--out", str(cut), *SETS], stderr=subprocess.PIPE, text=True)
+p = subprocess.Popen([qs, "run", str(SCENE), "--out", str(cut), "--overwrite", *SETS], stderr=subprocess.PIPE, text=True)
 steps_at_cut, ticks = None, 0
 for line in p.stderr:
     if "lbm step" in line:  # progress ticks inside the reference solve, a second apart: the second

@@ -16,7 +16,7 @@ failures = 0
 
 def run(name, scene, *sets):
     d = out / name
-    cmd = [qs, "run", str(scene), "--out", str(d), "--quiet"] + [a for s in sets for a in ("--set", s)]
+    cmd = [qs, "run", str(scene), "--out", str(d), "--quiet", "--overwrite"] + [a for s in sets for a in ("--set", s)]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     if p.returncode != 0:
         sys.exit(f"FAIL {name}: exit {p.returncode}: {p.stderr.strip()}")
