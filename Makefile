@@ -8,7 +8,7 @@ SCHEMES ?= default
 # Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-sanitize fuzz run paper validate validate-quick references bench report tradeoff ensemble column-height clean
+.PHONY: all deps build test test-sanitize fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
 
 all: build
 
@@ -91,8 +91,12 @@ ensemble: build
 column-height: build
 	$(PY) validation/quick_column_height.py --bin $(BIN)
 
-report:
+report: measured
 	$(PY) reports/make_report.py --runs out --validation validation/out --out reports/out --history $(HISTORY)
+
+# docs/measured-results.md from the outputs that hold the figures (make run, paper, validate, bench).
+measured:
+	$(PY) reports/measured_results.py
 
 clean:
 	rm -rf $(BUILD) out validation/out reports/out
