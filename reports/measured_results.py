@@ -45,9 +45,9 @@ def paper_section(root, rel, title):
                        ("bulk motion (bisected)", "critical_gradient_motion"), ("force balance, sample", "critical_gradient_force_balance"),
                        ("force balance, every grain", "critical_gradient_assembly_balance")]:
         v = j.get(key)
-        rows.append([label, v, None if v is None or not ic else 100 * (v / ic - 1)])
-    rows.append(["classical (rho_s - rho_w)(1 - n)/rho_w, geometric n", ic, 0.0])
-    rows.append(["classical, lattice n", j.get("critical_gradient_analytic"), None])
+        rows.append([label, fmt(v, ".5g"), None if v is None or not ic else fmt(100 * (v / ic - 1), "+.2f")])
+    rows.append(["classical (rho_s - rho_w)(1 - n)/rho_w, geometric n", fmt(ic, ".5g"), "0"])
+    rows.append(["classical, lattice n", fmt(j.get("critical_gradient_analytic"), ".5g"), None])
     lat = j.get("lattice", {})
     ref = j.get("reference_flow", {})
     stages = [[s["name"], s["wall_time_s"]] for s in j.get("stages", [])]
@@ -60,6 +60,8 @@ def paper_section(root, rel, title):
         f"{fmt(j.get('porosity_geometric'))} (geometric); reference solve {ref.get('lbm_steps')} LBM steps.",
         "",
         table(["critical gradient", "value", "vs classical (%)"], rows),
+        "",
+        "Wall times are the run's own: on a shared machine, an upper bound.",
         "",
         table(["stage", "wall time (s)"], stages + [["total", j.get("wall_time_s")]]),
         "",

@@ -29,7 +29,7 @@ def test_page_carries_the_outputs_figures(tmp_path):
     out.parent.mkdir()
     subprocess.run([sys.executable, str(SCRIPT), "--root", str(tmp_path), "--out", "docs/measured-results.md"], check=True)
     text = out.read_text()
-    assert "1.012" in text and "-0.75" in text  # the intersection and its difference from 1.02, in %
+    assert "1.0123" in text and "-0.75" in text  # the intersection and its difference from 1.02, in %
     assert "4321 LBM steps" in text and "77.7" in text
     assert "| sc_drag_c0125 | drag_K | 4.333 | 4.292 |" in text
     assert "1/2 pass" in text and "0/1" in text  # the failing bad-input check is counted, not hidden
