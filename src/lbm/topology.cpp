@@ -97,7 +97,7 @@ Topology::Topology(const DomainSpec& s)
     for (int q = 1; q < Q; ++q) {
       const int32_t* nq = &nbr_[std::size_t(q) * S + G * g];
       uint32_t links = 0, run2 = 0;
-      int64_t base[2] = {0, 0};
+      int64_t base[2] = {0, 0}, last = 0;  // the first two runs' offsets; the latest run's
       int runs = 0;
       for (std::size_t l = 0; l < G; ++l) {
         if (nq[l] < 0) {
@@ -105,8 +105,9 @@ Topology::Topology(const DomainSpec& s)
           continue;
         }
         const int64_t b = int64_t(nq[l]) - int64_t(l);
-        if (runs == 0 || b != base[runs - 1]) {
+        if (runs == 0 || b != last) {
           if (runs < 2) base[runs] = b;
+          last = b;
           ++runs;
         }
         if (runs == 2) run2 |= ~0u << l;  // this lane and all after it (a later link is masked anyway)
