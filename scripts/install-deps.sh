@@ -4,7 +4,8 @@
 set -euo pipefail
 want="${1:-core}"
 core=(cmake g++ make git libeigen3-dev libgtest-dev libgmock-dev libtomlplusplus-dev libcli11-dev libfmt-dev
-      nlohmann-json3-dev pybind11-dev python3-dev python3-numpy python3-matplotlib python3-scipy python3-pytest)
+      nlohmann-json3-dev pybind11-dev python3-dev python3-numpy python3-matplotlib python3-scipy python3-pytest
+      python3-vtk9)
 validate=(yade openfoam)
 bench=(libplb-dev libtinyxml-dev mpi-default-dev mpi-default-bin)
 pkgs=("${core[@]}")

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "dem/placement.hpp"
 #include "dem/psd.hpp"
+#include "dem/relax_progress.hpp"
 
 namespace qs::app {
 
@@ -24,10 +25,13 @@ StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem
   const double t0 = sim.time();
   progress.line("{}: friction {:g}, dt {:.4g} s, tolerances {:g} (unbalanced), {:g} (kinetic)", name, s.friction,
                 sim.dt(), c.unbalanced_force_ratio, c.kinetic_ratio);
+  dem::RelaxProgress rp(c);
   s.relax = sim.relax(c, [&](long long steps, const dem::Equilibrium& e) {
-    progress.tick("{}: step {}, t = {:.4g} s, unbalanced {:.3g}, kinetic {:.3g}, contacts {}", name, steps,
-                  sim.time() - t0, e.unbalanced_force_ratio, e.kinetic_ratio, e.contacts);
+    progress.tick(name, rp.status(steps, e), "{}: step {}, t = {:.4g} s, unbalanced {:.3g}, kinetic {:.3g}, contacts {}",
+                  name, steps, sim.time() - t0, e.unbalanced_force_ratio, e.kinetic_ratio, e.contacts);
   });
+  progress.tick(name, rp.status(s.relax.steps, s.relax.final, true), "{}: step {}, unbalanced {:.3g}, kinetic {:.3g}",
+                name, s.relax.steps, s.relax.final.unbalanced_force_ratio, s.relax.final.kinetic_ratio);
   s.wall_s = sw.seconds();
   s.simulated_s = sim.time() - t0;
   s.memory_mib = peak_memory_mib();

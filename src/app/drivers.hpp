@@ -22,6 +22,8 @@ struct RunOptions {
   bool dry_run = false;       // --dry-run: print the lattice, its memory, steps and time; run nothing
   bool resume = false;        // --resume: continue from out_dir's checkpoint (app/checkpoint.hpp)
   bool overwrite = false;         // replace another run's files in out_dir (else refused)
+  // --log-json: every progress tick as one JSON object a line (run_scene; docs/results.md)
+  std::filesystem::path log_json;
 };
 
 // One of a run's CSV files as data: its header and its rows (every value a double; integer
@@ -53,7 +55,9 @@ std::vector<io::SphereRow> sphere_rows(const Table& t);
 //   flow:            result.json; profile.csv (channel, duct), forces.csv (packing)
 //   packing:         result.json, initial_spheres.csv, spheres.csv, grains.vtp (not a table)
 //   quick_condition: result.json, spheres.csv, forces.csv, stress.csv
-// and in every folder scene.resolved.toml and .quicksand-files (the list of files written).
+// and in every folder scene.resolved.toml and .quicksand-files (the list of files written); with
+// output.fields fields.vti and grains.vtp (spheres), with output.ramp_series ramp.pvd and
+// ramp/grains_NNNN.vtp (app/paraview.hpp).
 RunOutput run_flow(const scene::Reader& scene, const RunOptions& opt);
 RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt);
 RunOutput run_quick(const scene::Reader& scene, const RunOptions& opt);

@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
   run->add_flag("--dry-run", dry_run, "print the lattice, its memory and the estimated steps and time; run nothing");
   run->add_flag("--overwrite", overwrite,
                 "replace the files of an earlier run in the output folder (without it such a folder is refused)");
+  std::string log_json;
+  run->add_option("--log-json", log_json, "write every progress event to FILE, one JSON object a line (stage, step, "
+                                          "fraction, eta_s, the line's numbers, time)");
   auto* schemes = app.add_subcommand("schemes", "list the registered collision operators and boundary schemes");
   auto* keys = app.add_subcommand("keys", "list every scene key with its unit, default, range and meaning");
   keys->add_option("kind", kind, "flow | packing | quick_condition (default: all)");
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
     opt.dry_run = dry_run;
     opt.resume = resume;
     opt.overwrite = overwrite;
+    opt.log_json = log_json;
     opt.scene_path = std::filesystem::absolute(scene_path).lexically_normal().string();
     opt.command = command_line(argc, argv);
     opt.sets = sets;

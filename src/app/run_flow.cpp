@@ -7,10 +7,12 @@
 
 #include "app/drivers.hpp"
 #include "app/guards.hpp"
+#include "app/paraview.hpp"
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
+#include "coupling/fields.hpp"
 #include "coupling/fixed_bed.hpp"
 #include "geometry/grid.hpp"
 #include "io/json_out.hpp"
@@ -210,9 +212,13 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   so.max_steps = sc.run.max_steps;
   so.tolerance = sc.run.tolerance;
   so.check_every = sc.run.check_every;
-  const auto rep = lbm::run_to_steady(*solver, so, [&](long step, double res, const lbm::Health& h) {
-    progress.tick("  step {:>8}  residual {:.2e}  max|u| {:.2e} lu  rho [{:.6f}, {:.6f}]", step, res, h.u_max, h.rho_min,
-                  h.rho_max);
+  const auto rep = lbm::run_to_steady(*solver, so, [&](long step, const lbm::SteadyOutlook& o, const lbm::Health& h) {
+    progress.tick("lbm",
+                  {step, o.fraction, o.steps_left, fmt::format("residual {:.1e}", o.target),
+                   {{"residual", o.residual}, {"decay_per_window", o.decay_rate}, {"u_max_lu", h.u_max},
+                    {"rho_min", h.rho_min}, {"rho_max", h.rho_max}}},
+                  "  step {:>8}  residual {:.2e}  max|u| {:.2e} lu  rho [{:.6f}, {:.6f}]", step, o.residual, h.u_max,
+                  h.rho_min, h.rho_max);
   });
   const double t_solve = sw.seconds();
   stages.add("lbm", t_solve);
@@ -342,6 +348,20 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
     j["geometry"]["spheres"] = spheres.size();
     j["geometry"]["nodes_per_d_min"] = geo.nodes_per_d_min;
     j["geometry"]["box"] = geo.box;
+  }
+  if (sc.output.fields) {
+    write_fields_vti(out, "fields.vti", coupling::field_snapshot(*solver, domain.solid, grid, units), progress);
+    if (!spheres.empty()) {
+      std::vector<Vec3> centres, F;
+      std::vector<double> d;
+      for (std::size_t i = 0; i < spheres.size(); ++i) {
+        centres.push_back(spheres[i].centre);
+        d.push_back(2 * spheres[i].radius);
+        const auto& f = forces[i].force;
+        F.push_back(units.force_to_si(1.0) * Vec3(f[0], f[1], f[2]));
+      }
+      write_grains_vtp(out, "grains.vtp", centres, d, F, {}, progress);
+    }
   }
   stages.add("output", 0.0);
   j["stages"] = stages.json();

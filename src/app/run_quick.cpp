@@ -8,6 +8,7 @@
 #include "app/deposition.hpp"
 #include "app/drivers.hpp"
 #include "app/guards.hpp"
+#include "app/paraview.hpp"
 #include "app/result_common.hpp"
 #include "core/error.hpp"
 #include "coupling/quick_condition.hpp"
@@ -185,6 +186,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.bulk_fraction = sc.bulk_fraction;
   q.ramp_relax_steps = sc.ramp_relax_steps;
   q.bisection_steps = sc.bisection_steps;
+  q.keep_fields = sc.output.fields;
+  q.keep_ramp_grains = sc.output.ramp_series;
   if (sc.grains.density <= sc.fluid.density)
     reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
   const double q_tolerance = q.steady.tolerance;
@@ -223,6 +226,14 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     tables.push_back(std::move(f));
     tables.push_back(std::move(s));
   }
+  if (R.reference_fields) {
+    write_fields_vti(out, "fields.vti", *R.reference_fields, progress);
+    std::vector<double> fz_w(R.positions.size());
+    for (std::size_t k = 0; k < fz_w.size(); ++k) fz_w[k] = R.reference.force[k][2] / R.submerged_weight[k];
+    write_grains_vtp(out, "grains.vtp", R.positions, R.diameters, R.reference.force,
+                     {{"submerged_weight", 1, R.submerged_weight}, {"fz_over_weight", 1, fz_w}}, progress);
+  }
+  if (sc.output.ramp_series) write_ramp_series(out, R, progress);
   io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
   j["resumed"] = opt.resume;
   j["critical_gradient"] = R.i_c_intersection;

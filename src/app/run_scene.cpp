@@ -1,6 +1,10 @@
 #include "app/drivers.hpp"
 
+#include <chrono>
+#include <cmath>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -30,6 +34,43 @@ void write_partial_result(const std::string& kind, const RunOptions& opt, const 
   std::filesystem::rename(tmp, opt.out_dir / "result.json");
 }
 
+// --log-json: one object a line per progress event, flushed at once so that a watcher (or what
+// is left of a killed run) reads whole lines. A stream, not a result: written in place, not
+// through the OutputDir (it may live anywhere, and is read while the run goes on).
+class JsonLog {
+ public:
+  explicit JsonLog(const std::filesystem::path& path) {
+    if (path.empty()) return;
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    out_.open(path, std::ios::trunc);
+    if (!out_) throw InputError(fmt::format("--log-json {}: cannot write this file", path.string()));
+    Progress::set_sink([this](const ProgressEvent& e) { write(e); });
+  }
+  ~JsonLog() {
+    if (out_.is_open()) Progress::set_sink({});
+  }
+  JsonLog(const JsonLog&) = delete;
+  JsonLog& operator=(const JsonLog&) = delete;
+
+ private:
+  void write(const ProgressEvent& e) {
+    const auto num = [](double x) { return std::isfinite(x) ? io::Json(x) : io::Json(nullptr); };
+    io::Json values = io::Json::object();
+    for (const auto& [k, v] : e.values) values[k] = num(v);
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char utc[32];
+    std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    io::Json j = {{"stage", e.stage}, {"step", e.step},     {"fraction", num(e.fraction)}, {"eta_s", num(e.eta_s)},
+                  {"target", e.target}, {"values", values}, {"line", e.line},            {"time_s", e.time_s},
+                  {"utc", utc}};
+    out_ << j.dump() << '\n';
+    out_.flush();
+  }
+  std::ofstream out_;
+};
+
 }  // namespace
 
 RunOutput run_scene(const scene::Reader& reader, RunOptions opt) {
@@ -45,6 +86,7 @@ RunOutput run_scene(const scene::Reader& reader, RunOptions opt) {
   if (opt.resume && kind != "quick_condition")
     throw InputError(fmt::format("--resume: only a quick condition writes checkpoints; this scene is kind = \"{}\"", kind));
   Stopwatch total;
+  const JsonLog log(opt.log_json);
   try {
     if (kind == "flow") return run_flow(reader, opt);
     if (kind == "packing") return run_packing(reader, opt);

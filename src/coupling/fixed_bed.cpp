@@ -92,7 +92,8 @@ std::vector<std::array<double, 3>> FixedBed::grain_forces_lu() const {
   return out;
 }
 
-FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks) {
+FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks,
+                                 std::string_view stage) {
   Stopwatch sw;
   const auto& g = spec_.grid;
   FixedBedSolution s;
@@ -106,8 +107,14 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
   lbm::SteadyOptions so = spec_.steady;
   so.force_offset.assign(spec_.spheres.size(), {0, 0, 0});
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) so.force_offset[i][2] = s.gradient_lu * volume_lu_[i];
-  auto rep = lbm::run_to_steady(*solver_, so, [&](long step, double res, const lbm::Health& h) {
-    progress.tick("    lbm step {:>7}  residual {:.2e}  max|u| {:.2e} lu", step - start, res, h.u_max);
+  auto rep = lbm::run_to_steady(*solver_, so, [&](long step, const lbm::SteadyOutlook& o, const lbm::Health& h) {
+    const bool extrapolated = so.rule == lbm::StopRule::extrapolated;
+    progress.tick(stage,
+                  {step - start, o.fraction, o.steps_left,
+                   fmt::format("{} {:.1e}", extrapolated ? "distance to steady" : "residual", o.target),
+                   {{"residual", o.residual}, {"measure", o.measure}, {"decay_per_window", o.decay_rate}, {"u_max_lu", h.u_max}}},
+                  "    lbm step {:>7}  residual {:.2e}  {} {:.2e}  max|u| {:.2e} lu", step - start, o.residual,
+                  extrapolated ? "distance" : "residual", o.measure, h.u_max);
   }, hooks);
   s.steps = rep.steps - start;
   s.converged = rep.converged;
@@ -138,6 +145,13 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
   s.rho_max = h.rho_max;
   s.wall_time_s = sw.seconds();
   return s;
+}
+
+FieldSnapshot FixedBed::fields() const {
+  const double n_slab = spec_.slab_hi - spec_.slab_lo;
+  const double lo = spec_.slab_lo, G = gradient_lu_;
+  return field_snapshot(*solver_, solid_, spec_.grid, units_,
+                        [&](int k) { return G * (n_slab - std::clamp(k + 0.5 - lo, 0.0, n_slab)); });
 }
 
 }  // namespace qs::coupling

@@ -13,10 +13,12 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "core/progress.hpp"
 #include "core/units.hpp"
+#include "coupling/fields.hpp"
 #include "geometry/grid.hpp"
 #include "lbm/solver.hpp"
 #include "lbm/steady.hpp"
@@ -75,7 +77,9 @@ class FixedBed {
   double lattice_porosity(double z0, double z1) const;
   // Solves from the current state (a warm start when called again) at gradient G (Pa/m).
   // hooks: checkpoints of the solve, or the one to resume from (lbm/steady.hpp).
-  FixedBedSolution solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks = {});
+  // stage: its name in the progress lines and events.
+  FixedBedSolution solve(double gradient, Progress& progress, const lbm::SteadyHooks& hooks = {},
+                         std::string_view stage = "lbm");
   double grain_volume_lattice(std::size_t i) const { return volume_lu_[i] * std::pow(spec_.grid.dx, 3); }
   double grain_cells(std::size_t i) const { return volume_lu_[i]; }  // solid cells of sphere i
   // solve() in two parts, for a caller that steps the solver itself (the convergence study,
@@ -85,6 +89,10 @@ class FixedBed {
   double set_gradient(double gradient);
   std::vector<std::array<double, 3>> grain_forces_lu() const;
   lbm::FlowSolver& solver() { return *solver_; }
+  // The state held, in SI (coupling/fields.hpp); the pressure is that of the pressure-driven
+  // problem, the lattice pressure plus G (the slab's top - z) within the slab: dp at and below
+  // the slab's bottom, 0 at and above its top (to within half a node: G acts on whole layers).
+  FieldSnapshot fields() const;
   std::size_t memory_bytes() const { return solver_->memory_bytes(); }
 
  private:

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "dem/relax_progress.hpp"
 
 namespace qs::coupling {
 
@@ -130,10 +131,13 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   std::vector<Vec3> weight(N);
   for (std::size_t k = 0; k < N; ++k) weight[k] = Vec3(0, 0, -R.submerged_weight[k]);
   sim.set_body_forces(weight);
+  dem::RelaxProgress rp0(sp.relax);
   auto rel0 = sim.relax(sp.relax, [&](long long steps, const dem::Equilibrium& e) {
-    pr.tick("  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}", steps, e.unbalanced_force_ratio,
-            e.kinetic_ratio);
+    pr.tick("dem_rest", rp0.status(steps, e), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}", steps,
+            e.unbalanced_force_ratio, e.kinetic_ratio);
   });
+  pr.tick("dem_rest", rp0.status(rel0.steps, rel0.final, true), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}",
+          rel0.steps, rel0.final.unbalanced_force_ratio, rel0.final.kinetic_ratio);
   if (!rel0.converged)
     Progress::warn("the sample did not reach equilibrium under its submerged weight in {} steps (unbalanced {:.2e})",
                    rel0.steps, rel0.final.unbalanced_force_ratio);
@@ -223,7 +227,8 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
                                                            (3.0 * n_slab)) /
                                (gamma_w * to_slab);
   pr.line("  lbm at the reference gradient i = {:.4g}", R.i_ref);
-  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr, sp.reference_hooks);
+  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr, sp.reference_hooks, "lbm_reference");
+  if (sp.keep_fields) R.reference_fields = bed.fields();
   if (!R.reference.converged)
     Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps",
                    R.reference.steps, R.reference.residual);
@@ -237,7 +242,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   for (double factor : sp.linearity_factors) {
     const double i = factor * R.i_ref;
     pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
-    const auto s = bed.solve(i * gamma_w * to_slab, pr);
+    const auto s = bed.solve(i * gamma_w * to_slab, pr, {}, fmt::format("lbm_linearity_{:g}x", factor));
     LinearityCheck c;
     c.i = i;
     c.steps = s.steps;
@@ -276,7 +281,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   auto forces_at = [&](double i) {
     std::vector<Vec3> f(N);
     if (sp.recompute_forces && i > 0) {
-      const auto s = bed.solve(i * gamma_w * to_slab, pr);
+      const auto s = bed.solve(i * gamma_w * to_slab, pr, {}, fmt::format("lbm_ramp_i{:.4g}", i));
       for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + s.force[k];
     } else {
       for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + (i / R.i_ref) * R.reference.force[k];
@@ -322,6 +327,18 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
       p.max_displacement = s.max_displacement();
       p.stress = average(samples);
     }
+    if (sp.keep_ramp_grains) {
+      p.grains.positions = s.wrapped_positions();
+      p.grains.displacement = s.displacement();
+      for (std::size_t k = 0; k < N; ++k) {
+        p.grains.force.push_back(f[k] - weight[k]);
+        const double z = p.grains.positions[k][2];
+        double szz = 0;
+        for (const auto& sl : p.stress)
+          if (z >= sl.z_min && z < sl.z_max) szz = sl.sigma_zz;
+        p.grains.sigma_zz.push_back(szz);
+      }
+    }
     return p;
   };
   dem::Simulation last_static = sim;
@@ -329,7 +346,12 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   for (int k = 0; k < sp.i_steps; ++k) {
     const double i = sp.i_steps > 1 ? sp.i_max * k / (sp.i_steps - 1) : 0.0;
     RampPoint p = evaluate(sim, i);
-    pr.line("  i = {:6.3f}: {}  moved {:5.1f}% of grains, max displacement {:.2e} d_min, {} DEM steps, bottom sigma_zz {:.4g} Pa",
+    pr.step("ramp",
+            {k + 1, double(k + 1) / sp.i_steps, double(sp.i_steps - k - 1), fmt::format("i = {:g} in {} gradients", sp.i_max, sp.i_steps),
+             {{"i", i}, {"moving", p.moving ? 1.0 : 0.0}, {"lifted_fraction", p.lifted_fraction},
+              {"max_displacement_d_min", p.max_displacement / d_min}, {"dem_steps", double(p.dem_steps)},
+              {"sigma_zz_bottom", p.stress.front().sigma_zz}}},
+            "  i = {:6.3f}: {}  moved {:5.1f}% of grains, max displacement {:.2e} d_min, {} DEM steps, bottom sigma_zz {:.4g} Pa",
             i, p.moving ? "MOVING" : (p.converged ? "static" : "static (relax cap)"), 100 * p.lifted_fraction,
             p.max_displacement / d_min, p.dem_steps, p.stress.front().sigma_zz);
     if (p.lifted_fraction > 0 && std::isnan(R.i_first_grain_motion)) R.i_first_grain_motion = i;
@@ -353,8 +375,11 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     for (int it = 0; it < sp.bisection_steps; ++it) {
       const double mid = 0.5 * (lo + hi);
       dem::Simulation trial = last_static;
-      const RampPoint p = evaluate(trial, mid);
-      pr.line("  onset bisection i = {:.4f}: {}", mid, p.moving ? "moving" : "static");
+      RampPoint p = evaluate(trial, mid);
+      pr.step("onset_bisection",
+              {it + 1, double(it + 1) / sp.bisection_steps, double(sp.bisection_steps - it - 1),
+               fmt::format("{} bisections", sp.bisection_steps), {{"i", mid}, {"moving", p.moving ? 1.0 : 0.0}}},
+              "  onset bisection i = {:.4f}: {}", mid, p.moving ? "moving" : "static");
       if (p.moving) hi = mid;
       else {
         lo = mid;

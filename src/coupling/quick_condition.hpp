@@ -4,6 +4,7 @@
 // gradients), then the DEM under submerged weight plus the scaled forces at each gradient of the
 // ramp, the slice stresses, and the critical gradient from three detectors.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,10 @@ struct QuickSpec {
   long long ramp_relax_steps = 200000;  // cap of one relaxation on the ramp
   long long window_steps = 20000;     // averaging window once grains move
   int bisection_steps = 4;            // refinement of the motion onset between two ramp points
+  // What app/ asks to be kept for its ParaView files: the reference solve's lattice fields
+  // (QuickResult::reference_fields) and, per ramp gradient, the grains (RampPoint::grains).
+  bool keep_fields = false;
+  bool keep_ramp_grains = false;
 };
 
 struct SliceFit {
@@ -94,6 +99,13 @@ struct RampPoint {
   long long dem_steps = 0;
   std::vector<dem::SliceStress> stress;  // time-averaged when moving
   double total_force_z = 0;  // N, hydrodynamic, sum over grains
+  // QuickSpec::keep_ramp_grains only: the grains at the end of this gradient (wrapped centres),
+  // their hydrodynamic forces (N), and the sigma_zz (Pa) of the slice holding each centre (0 for
+  // a grain above the sample, z >= dL, where no slice is).
+  struct Grains {
+    std::vector<Vec3> positions, force, displacement;  // displacement: m, since i = 0 (unwrapped)
+    std::vector<double> sigma_zz;
+  } grains;
 };
 
 struct LinearityCheck {
@@ -152,6 +164,7 @@ struct QuickResult {
   // flow
   Units units = Units::from_dx_tau(1, 1, 1, 1);
   FixedBedSolution reference;
+  std::optional<FieldSnapshot> reference_fields;  // QuickSpec::keep_fields: the reference solve's fields
   double i_ref = 0;
   double reynolds_at_analytic = 0;  // Re = U d_mean / nu at the classical i_c, scaled from the reference
   std::vector<LinearityCheck> linearity;

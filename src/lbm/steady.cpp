@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "core/progress.hpp"
 
 namespace qs::lbm {
 namespace {
@@ -177,12 +178,44 @@ V3 SteadyMonitor::extrapolated_velocity_sum() const {
   return u;
 }
 
+namespace {
+SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window, long done, bool met, double& first) {
+  SteadyOutlook out;
+  out.residual = r.residual;
+  out.target = o.tolerance;
+  out.measure = r.residual;
+  if (o.rule == StopRule::extrapolated && std::isfinite(r.error_estimate)) {
+    const double tol_u = o.velocity_tolerance > 0 ? o.velocity_tolerance : o.tolerance;
+    out.measure = kSafety * std::max(std::max(r.total_force_error, r.object_force_error), r.velocity_error * o.tolerance / tol_u);
+  }
+  out.decay_rate = r.decay_rate;
+  if (!(first > 0) && out.measure > 0 && std::isfinite(out.measure)) first = out.measure;
+  const double by_steps = o.max_steps > 0 ? double(done) / double(o.max_steps) : 0.0;
+  if (met) {
+    out.fraction = 1;
+    out.steps_left = 0;
+    return out;
+  }
+  if (std::isfinite(r.decay_rate) && r.decay_rate > 0 && r.decay_rate < 1 && out.measure > out.target &&
+      std::isfinite(out.measure)) {
+    out.steps_left = std::log(out.target / out.measure) / std::log(r.decay_rate) * double(window);
+    out.fraction = double(done) / (double(done) + out.steps_left);
+  } else {
+    out.fraction = std::isfinite(out.measure) ? log_fraction(first, out.measure, out.target) : 0.0;
+  }
+  out.fraction = std::clamp(std::max(out.fraction, by_steps), 0.0, 1.0);
+  if (std::isfinite(out.steps_left)) out.steps_left = std::min(out.steps_left, double(o.max_steps - done));
+  return out;
+}
+}  // namespace
+
 SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress, const SteadyHooks& hooks) {
   const auto& t = s.topology();
   const long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
   SteadyMonitor mon(o);
   bool converged = false;
   long done = 0;
+  double first = 0;  // the first window's measure, for the progress fraction
   if (hooks.resume) {
     s.set_populations(hooks.resume->populations, hooks.resume->solver_steps);
     mon.restore(hooks.resume->monitor);
@@ -214,7 +247,9 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     const bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
     if (hooks.save && hooks.wanted && hooks.wanted()) hooks.save(checkpoint(), false);
     try {
-      if (progress) progress(s.steps_done(), mon.report().residual, h);
+      if (progress)
+        progress(s.steps_done(), outlook(mon.report(), o, window, done, (done >= o.min_steps && met) || done >= o.max_steps, first),
+                 h);
     } catch (const Interrupted&) {
       if (hooks.save) hooks.save(checkpoint(), true);
       throw;

@@ -24,6 +24,7 @@
 //                 at r > 0.999). tests/unit/lbm/test_steady.cpp checks that the estimate bounds
 //                 the true error to a reference.
 #include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -107,7 +108,22 @@ class SteadyMonitor {
   int windows_ = 0;
 };
 
-using SteadyProgress = std::function<void(long step, double residual, const Health& h)>;
+// Where a solve stands after a window, for its progress line: the stop rule's measure against
+// its target and, from the decay per window, the steps still to come (the measure falls by r per
+// window: log(target/measure)/log(r) windows).
+struct SteadyOutlook {
+  double residual = 0;  // the window rule's residual
+  // What the rule compares with `target`: the residual (window rule), or the largest extrapolated
+  // distance, times the rule's safety factor 2, in units of the force tolerance (extrapolated
+  // rule; the residual until the estimate is finite).
+  double measure = 0, target = 0;
+  double decay_rate = std::numeric_limits<double>::quiet_NaN();
+  double steps_left = std::numeric_limits<double>::quiet_NaN();  // NaN while no decay (r < 1) is seen
+  // Estimated, [0, 1]: steps done over done + left, else the log-scale way from the first window's
+  // measure to the target; at least steps over max_steps; 1 once the rule is met.
+  double fraction = 0;
+};
+using SteadyProgress = std::function<void(long step, const SteadyOutlook& o, const Health& h)>;
 
 // A solve to resume: the populations and step count of the solver (FlowSolver::set_populations),
 // the monitor, and the steps this solve had done.

@@ -34,6 +34,20 @@ SlicesSpec read_slices(const Reader& r) {
   return s;
 }
 
+OutputSpec read_output(const Reader& r, bool ramp) {
+  OutputSpec o;
+  o.fields = r.boolean("output.fields", o.fields,
+                       {ramp ? "write fields.vti (the reference flow's pressure in Pa, velocity in m/s and solid id per lattice "
+                               "node) and grains.vtp (diameter, radius, hydrodynamic force per grain) for ParaView"
+                             : "write fields.vti (pressure in Pa, velocity in m/s and solid id per lattice node) and, with "
+                               "spheres, grains.vtp (diameter, radius, hydrodynamic force per sphere) for ParaView"});
+  if (ramp)
+    o.ramp_series = r.boolean("output.ramp_series", o.ramp_series,
+                              {"write ramp.pvd, a ParaView time series over the gradient: ramp/grains_NNNN.vtp per ramp "
+                               "gradient with each grain's slice sigma_zz, hydrodynamic force and displacement"});
+  return o;
+}
+
 std::string read_kind(const Reader& r) {
   return r.choice("kind", {"flow", "packing", "quick_condition"},
                   Doc{"what the scene runs: a steady flow, a deposited packing, or the quick condition's gradient ramp"});

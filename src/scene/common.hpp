@@ -29,6 +29,14 @@ struct SlicesSpec {
 };
 SlicesSpec read_slices(const Reader& r);
 
+// [output]: the files that cost time or disk, off by default.
+struct OutputSpec {
+  bool fields = false;       // output.fields: fields.vti (lattice) and grains.vtp
+  bool ramp_series = false;  // output.ramp_series (quick condition): ramp.pvd and ramp/grains_NNNN.vtp
+};
+// ramp: whether the kind has a gradient ramp (reads output.ramp_series).
+OutputSpec read_output(const Reader& r, bool ramp);
+
 // The scene's kind and name (top-level keys).
 std::string read_kind(const Reader& r);
 std::string read_name(const Reader& r, const std::string& fallback);

@@ -49,6 +49,7 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
   s.run = read_run(r);
+  s.output = read_output(r, false);
   auto& g = s.geometry;
   g.type = r.choice("geometry.type", {"channel", "duct", "sphere_array", "packing"},
                     Doc{"what the fluid flows through: plates, a square duct, a periodic array of spheres, a packing file"});

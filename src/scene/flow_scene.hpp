@@ -85,6 +85,7 @@ struct FlowScene {
   GeometrySpec geometry;
   DriveSpec drive;
   RunSpec run;
+  OutputSpec output;
 };
 
 FlowScene read_flow_scene(const Reader& r, const SchemeNames& names);

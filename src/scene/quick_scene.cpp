@@ -76,6 +76,7 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
                              {"DEM steps over which motion is judged at each gradient"});
   s.bisection_steps = int(r.integer("onset.bisection_steps", s.bisection_steps, Range::closed(0, 30),
                                     {"bisections of the first moving step of the ramp, for the motion detector"}));
+  s.output = read_output(r, true);
   return s;
 }
 

@@ -45,6 +45,7 @@ struct QuickScene {
   long long ramp_relax_steps = 200000;  // onset.max_relax_steps: cap of one relaxation on the ramp
   long long window_steps = 20000; // onset.window_steps
   int bisection_steps = 4;        // onset.bisection_steps
+  OutputSpec output;              // [output]
 };
 
 // lattice.tau when the scene gives none, for TRT with halfway bounce-back (quick_scene.cpp).

@@ -35,3 +35,12 @@ set_tests_properties(scene_templates_run PROPERTIES TIMEOUT 600)
 add_test(NAME run_folder_provenance COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/outputs/check_outputs.py
          $<TARGET_FILE:quicksand> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outputs)
 set_tests_properties(run_folder_provenance PROPERTIES TIMEOUT 600)
+# Issue 18: the ParaView files (fields.vti, grains.vtp, ramp.pvd) read back with VTK's readers
+# agree with result.json and the CSV files (installs python3-vtk9 if missing).
+add_test(NAME paraview_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paraview/check_paraview.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/paraview)
+set_tests_properties(paraview_files PROPERTIES TIMEOUT 600)
+# Issue 18: --log-json, one JSON object a line per progress event, from every stage.
+add_test(NAME progress_log_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress/check_log_json.py
+         $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/progress)
+set_tests_properties(progress_log_json PROPERTIES TIMEOUT 300)

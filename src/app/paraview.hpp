@@ -1,0 +1,27 @@
+#pragma once
+// A run's ParaView files (docs/results.md, "Fields for ParaView"), each through the OutputDir and
+// announced with its size before it is written: fields.vti (a lattice's fields), grains.vtp
+// (spheres with their forces) and ramp.pvd with ramp/grains_NNNN.vtp (the quick condition's ramp).
+#include <string>
+#include <vector>
+
+#include "app/output_dir.hpp"
+#include "core/progress.hpp"
+#include "core/types.hpp"
+#include "coupling/fields.hpp"
+#include "coupling/quick_condition.hpp"
+#include "io/vtk.hpp"
+
+namespace qs::app {
+
+// pressure (Pa), velocity (m/s, Float32: a view, not a restart) and solid_id (-1 fluid) per node.
+void write_fields_vti(OutputDir& out, const std::string& name, const coupling::FieldSnapshot& f, Progress& progress);
+// diameter and radius (m) and force (N, hydrodynamic) per grain, then the extra arrays.
+void write_grains_vtp(OutputDir& out, const std::string& name, const std::vector<Vec3>& centres,
+                      const std::vector<double>& diameters, const std::vector<Vec3>& force,
+                      std::vector<io::DataArray> extra, Progress& progress);
+// One grains file per ramp gradient (RampPoint::grains: QuickSpec::keep_ramp_grains), with the
+// gradient as the time value.
+void write_ramp_series(OutputDir& out, const coupling::QuickResult& R, Progress& progress);
+
+}  // namespace qs::app
