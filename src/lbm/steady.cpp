@@ -196,7 +196,9 @@ SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window
     out.steps_left = 0;
     return out;
   }
-  if (std::isfinite(r.decay_rate) && r.decay_rate > 0 && r.decay_rate < 1 && out.measure > out.target &&
+  // The decay rate only once it has settled: the first windows' fast transients give small ratios
+  // (0.06 where the slower mode then decays at 0.96), and a steps-left from them would be far short.
+  if (r.geometric && std::isfinite(r.decay_rate) && r.decay_rate > 0 && r.decay_rate < 1 && out.measure > out.target &&
       std::isfinite(out.measure)) {
     out.steps_left = std::log(out.target / out.measure) / std::log(r.decay_rate) * double(window);
     out.fraction = double(done) / (double(done) + out.steps_left);

@@ -118,7 +118,7 @@ struct SteadyOutlook {
   // rule; the residual until the estimate is finite).
   double measure = 0, target = 0;
   double decay_rate = std::numeric_limits<double>::quiet_NaN();
-  double steps_left = std::numeric_limits<double>::quiet_NaN();  // NaN while no decay (r < 1) is seen
+  double steps_left = std::numeric_limits<double>::quiet_NaN();  // NaN until the decay r < 1 has settled (geometric)
   // Estimated, [0, 1]: steps done over done + left, else the log-scale way from the first window's
   // measure to the target; at least steps over max_steps; 1 once the rule is met.
   double fraction = 0;
