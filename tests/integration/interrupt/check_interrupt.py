@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Issue 17: SIGINT or SIGTERM during a run leaves a result.json marked incomplete, with what was
 done, and the exit status 128 + signal (130, 143). The quick condition is interrupted in its LBM
 reference solve (after the line that starts it), the packing in its deposition.

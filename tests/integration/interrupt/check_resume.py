@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Issue 17: a quick condition stopped by SIGTERM in its LBM reference solve and resumed with
 --resume gives the same result.json figures as a run straight through, bit for bit (every number
 but the wall times). The solve is made long enough to be caught mid-way (flow.tolerance = 1e-7).

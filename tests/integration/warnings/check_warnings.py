@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Issue 17: the quick condition warns (and writes null, not a sentinel) where its numbers would
 mislead: a ramp that never reaches onset, a free surface that reaches the floor, a lattice porosity
 off the geometric one. The small 30-grain scene, which has none of these, must print no warning.
