@@ -131,7 +131,7 @@ void refuse_oversize_lattice(const std::string& scene, const LatticePlan& p, dou
       std::floor(fits * 10) / 10));
 }
 
-double trial_sweep_rate(const lbm::SchemeChoice& schemes, const lbm::CollisionParams& params) {
+double trial_sweep_rate(const scene::LatticeSpec& lattice) {
   lbm::DomainSpec d;
   d.nx = d.ny = d.nz = 48;
   d.n_objects = 1;
@@ -143,9 +143,8 @@ double trial_sweep_rate(const lbm::SchemeChoice& schemes, const lbm::CollisionPa
         if (x * x + y * y + z * z < 16 * 16) d.solid[i + 48 * (j + 48 * k)] = 0;
       }
   const lbm::Topology topo(d);
-  lbm::SchemeChoice sc = schemes;
-  sc.pressure = "zou_he";
-  const auto solver = lbm::make_solver(topo, sc, params);
+  const lbm::SchemeChoice sc{lattice.collision, lattice.solid_boundary, "zou_he", lattice.precision};
+  const auto solver = lbm::make_solver(topo, sc, {lattice.tau, lattice.magic, lattice.bulk_tau});
   solver->set_body_force({0, 0, 1e-6});
   solver->step(3);  // first touch
   // the median of five 10-step sweeps: a machine shared with other work slows some of them

@@ -11,6 +11,7 @@
 
 #include "geometry/grid.hpp"
 #include "lbm/solver.hpp"
+#include "scene/flow_scene.hpp"
 #include "scene/reader.hpp"
 
 namespace qs::app {
@@ -80,7 +81,7 @@ void refuse_oversize_lattice(const std::string& scene, const LatticePlan& p, dou
 // Fluid-node updates per second of this build on this machine: a 48^3 lattice with a sphere, the
 // median of five 10-step sweeps (a dry run's time estimate; the small lattice is partly
 // cache-resident, so on lattices far larger than the cache the estimate errs fast).
-double trial_sweep_rate(const lbm::SchemeChoice& schemes, const lbm::CollisionParams& params);
+double trial_sweep_rate(const scene::LatticeSpec& lattice);
 
 // LBM steps to a steady state within tol (relative): the slowest mode of the drive decays as
 // exp(-pi^2 D t / L^2), D = nu across a channel or pore of width L, or c_s^2 k / (nu n) for the

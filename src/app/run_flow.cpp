@@ -139,9 +139,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       D = k / (3 * nu * porosity);
     }
     print_dry_run(sc.name, plan, limit, estimate_steady_steps(L, D, sc.run.tolerance),
-                  trial_sweep_rate({sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary,
-                                    sc.lattice.precision},
-                                   {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau}),
+                  trial_sweep_rate(sc.lattice),
                   {});
     return {};
   }

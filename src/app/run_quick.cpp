@@ -59,9 +59,7 @@ bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRo
   const double n = kLoosePorosity, ds = d3 / d2 / lat.grid.dx;
   const double nu = (sc.lattice.tau - 0.5) / 3, k = ds * ds * n * n * n / (180 * (1 - n) * (1 - n));
   print_dry_run(sc.name, plan, limit, estimate_steady_steps(lat.slab_hi - lat.slab_lo, k / (3 * nu * n), sc.flow.tolerance),
-                trial_sweep_rate({sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary,
-                                  sc.lattice.precision},
-                                 {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau}),
+                trial_sweep_rate(sc.lattice),
                 {fmt::format("the reference solve; then {} warm-started linearity solves, and the DEM: {}, a ramp of {} "
                              "gradients (not estimated)",
                              sc.linearity.size(), rows.empty() ? fmt::format("deposition of {} grains", d.size())
