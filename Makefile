@@ -31,10 +31,13 @@ test: build
 
 # The unit and integration tests under AddressSanitizer and UndefinedBehaviorSanitizer (its own
 # build folder; -O1 keeps the LBM tests affordable, any report fails the test that hit it).
+# ASan/UBSan at -O1 run the solver 5-10x slower than Release: every test's time limit x SAN_TIME_SCALE.
+SAN_TIME_SCALE ?= 10
 SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQS_PYTHON=OFF \
-	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+	  "-DCMAKE_CXX_FLAGS=$(SAN_FLAGS)" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+	  -DQS_TEST_TIMEOUT_SCALE=$(SAN_TIME_SCALE)
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
 

@@ -127,11 +127,15 @@ def log(msg):
 # the solver
 
 class Solver:
+    # a case's timeout_s is for a Release build; sanitizer builds set the factor (make test-sanitize)
+    TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))
+
     def __init__(self, binary):
         self.bin = str(binary)
 
     def schemes(self):
-        p = subprocess.run([self.bin, "schemes"], capture_output=True, text=True, timeout=60)
+        p = subprocess.run([self.bin, "schemes"], capture_output=True, text=True,
+                           timeout=60 * self.TIME_SCALE)
         if p.returncode != 0:
             raise CaseError(f"{self.bin} schemes: exit status {p.returncode}: {p.stderr.strip()}")
         return parse_schemes(p.stdout)
@@ -149,6 +153,7 @@ class Solver:
         cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet", "--overwrite"] + set_args(overrides)
         (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
         t0 = time.monotonic()
+        timeout = timeout * self.TIME_SCALE
         try:
             p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
             rc, err = p.returncode, p.stderr

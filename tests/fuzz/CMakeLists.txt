@@ -7,7 +7,7 @@ target_link_libraries(fuzz_replay PRIVATE ${_qs_fuzz_libs} qs_warnings)
 # found/: what a 10-minute `make fuzz` (101 342 inputs, no crash) added in coverage, merged with -merge=1.
 add_test(NAME fuzz_replay COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/found
          ${CMAKE_CURRENT_SOURCE_DIR}/crashes)
-set_tests_properties(fuzz_replay PROPERTIES TIMEOUT 300)
+qs_test_timeout(fuzz_replay 300)
 if(QS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "QS_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")

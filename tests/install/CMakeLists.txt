@@ -6,4 +6,4 @@ add_test(NAME install_consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -DGENERATOR=${CMAKE_GENERATOR}
           -DCXX=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+qs_test_timeout(install_consumer 600)

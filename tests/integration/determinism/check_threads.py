@@ -17,6 +17,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+
 HERE = Path(__file__).resolve().parent
 REORDERED_SUM = 1e-12
 
@@ -24,7 +26,7 @@ REORDERED_SUM = 1e-12
 def run(qs, scene, out, threads, extra=()):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_DYNAMIC="false")
     cmd = [qs, "run", str(scene), "--out", str(out), "--quiet", "--overwrite", *extra]
-    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900)
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900 * TIME_SCALE)
     if p.returncode != 0:
         sys.exit(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
     return json.loads((out / "result.json").read_text())

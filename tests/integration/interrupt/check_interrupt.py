@@ -9,6 +9,9 @@ import signal
 import subprocess
 import sys
 import time
+import os
+
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
@@ -31,7 +34,7 @@ def interrupt(name, scene, sig, marker, sets=()):
             p.send_signal(sig)
             break
     rest = p.stderr.read()
-    rc = p.wait(timeout=60)
+    rc = p.wait(timeout=60 * TIME_SCALE)
     want = 128 + sig
     ok = rc == want and (d / "result.json").exists()
     j = json.loads((d / "result.json").read_text()) if (d / "result.json").exists() else {}

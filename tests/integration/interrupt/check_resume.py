@@ -9,6 +9,9 @@ import signal
 import subprocess
 import sys
 import time
+import os
+
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
@@ -21,7 +24,7 @@ TIMING = {"wall_time_s", "peak_memory_mib", "resumed", "lbm_steps_this_run", "re
 def run(d, *extra):
     d.mkdir(parents=True, exist_ok=True)
     p = subprocess.run([qs, "run", str(SCENE), "--out", str(d), "--quiet", "--overwrite", *SETS, *extra], capture_output=True, text=True,
-                       timeout=600)
+                       timeout=600 * TIME_SCALE)
     return p.returncode, p.stderr
 
 
@@ -53,7 +56,7 @@ for line in p.stderr:
             p.send_signal(signal.SIGTERM)
             break
 rest = p.stderr.read()
-rc = p.wait(timeout=60)
+rc = p.wait(timeout=60 * TIME_SCALE)
 has_ck = (cut / "checkpoint.bin").exists()
 print(f"{'PASS' if rc == 143 and has_ck else 'FAIL'} interrupted in the reference solve near step {steps_at_cut}: "
       f"exit {rc}, checkpoint {'written' if has_ck else 'MISSING'}")

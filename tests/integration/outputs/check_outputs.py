@@ -21,6 +21,8 @@ import sys
 import tomllib
 from pathlib import Path
 
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+
 binary, root, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
@@ -37,7 +39,7 @@ def check(ok, what):
 
 
 def run(args, cwd=work):
-    return subprocess.run([binary, "run", *args], cwd=cwd, env=ENV, capture_output=True, text=True, timeout=600)
+    return subprocess.run([binary, "run", *args], cwd=cwd, env=ENV, capture_output=True, text=True, timeout=600 * TIME_SCALE)
 
 
 def figures(j):

@@ -13,6 +13,8 @@ import subprocess
 import sys
 import tempfile
 
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 SCENES = os.path.join(ROOT, "scenes", "flow")
 ZICK_HOMSY_C0125 = 4.292  # K for the sc array at solid fraction 0.125 (Zick & Homsy 1982)
@@ -22,7 +24,7 @@ def run(binary, scene, sets, out):
     cmd = [binary, "run", scene, "--out", out, "--quiet", "--overwrite"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300 * TIME_SCALE)
     res = None
     path = os.path.join(out, "result.json")
     if p.returncode == 0 and os.path.exists(path):

@@ -7,6 +7,9 @@ import json
 import pathlib
 import subprocess
 import sys
+import os
+
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
@@ -17,7 +20,7 @@ failures = 0
 def run(name, scene, *sets):
     d = out / name
     cmd = [qs, "run", str(scene), "--out", str(d), "--quiet", "--overwrite"] + [a for s in sets for a in ("--set", s)]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * TIME_SCALE)
     if p.returncode != 0:
         sys.exit(f"FAIL {name}: exit {p.returncode}: {p.stderr.strip()}")
     return p.stderr, json.loads((d / "result.json").read_text())

@@ -22,4 +22,4 @@ target_compile_definitions(quicksand_extra_scheme PRIVATE
 add_test(NAME lbm_extra_scheme_registry
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/extra_scheme/check_extra_scheme.py
           $<TARGET_FILE:quicksand_extra_scheme> $<TARGET_FILE:quicksand>)
-set_tests_properties(lbm_extra_scheme_registry PROPERTIES TIMEOUT 300)
+qs_test_timeout(lbm_extra_scheme_registry 300)

@@ -16,6 +16,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(HERE))))
 sys.path.insert(0, os.path.join(ROOT, "validation"))
 import run as validation  # noqa: E402  (its parse_schemes is what the matrix enumerates from)
 
+TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+
 NAME = "test_bounce_back"
 failures = []
 
@@ -27,7 +29,7 @@ def check(ok, text):
 
 
 def schemes(binary):
-    p = subprocess.run([binary, "schemes"], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([binary, "schemes"], capture_output=True, text=True, timeout=60 * TIME_SCALE)
     return p.returncode, validation.parse_schemes(p.stdout)
 
 
@@ -35,7 +37,7 @@ def run(binary, scene, sets, out):
     cmd = [binary, "run", os.path.join(ROOT, scene), "--out", out, "--quiet", "--overwrite"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120 * TIME_SCALE)
     res = None
     if p.returncode == 0:
         with open(os.path.join(out, "result.json")) as f:
@@ -81,7 +83,7 @@ def main():
     out = os.path.join(tmp, "validation")
     p = subprocess.run([sys.executable, os.path.join(ROOT, "validation", "run.py"), "--mode", "quick", "--bin", extra,
                         "--schemes", "all", "--case", "^poiseuille_bgk_order$", "--out", out],
-                       capture_output=True, text=True, timeout=240)
+                       capture_output=True, text=True, timeout=240 * TIME_SCALE)
     rows = []
     conv = os.path.join(out, "convergence.csv")
     if os.path.exists(conv):
