@@ -13,6 +13,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(QS_NATIVE "tune Release builds for this machine's CPU (-march=native); OFF: a portable build" ON)
 option(QS_PYTHON "build the Python module (needs Debian's pybind11-dev)" ON)
+# Schemes kept outside src/ (a scheme under development, the test-only ones): one header each,
+# a ;-list; the binary, the Python module and the unit tests are built with them
+# (docs/adding-a-boundary-scheme.md; make try-scheme FILE=...).
+set(QS_EXTRA_SCHEMES "" CACHE STRING "headers of extra LBM schemes to register (a ;-list of paths)")
+include(${PROJECT_SOURCE_DIR}/cmake/extra_schemes.cmake)
 include(CTest)  # BUILD_TESTING (ON by default): the tests, and GoogleTest only then
 include(GNUInstallDirs)
 

@@ -165,6 +165,11 @@ py::list schemes() {
     d["summary"] = s(i.summary);
     d["reference"] = s(i.reference);
     d["caveats"] = s(i.caveats);
+    d["claimed_order"] = i.claimed_order;
+    d["needs_wall_distance"] = i.needs_wall_distance;
+    d["needs_second_node"] = i.needs_second_node;
+    d["tau_free_steady"] = i.tau_free_steady;
+    d["validation_tau"] = i.validation_tau;
     l.append(std::move(d));
   }
   return l;

@@ -2,8 +2,8 @@
 """Run the validation cases: every validation/<case>/case.toml that declares the mode.
 
     /usr/bin/python3 validation/run.py --mode quick|full [--bin build/bin/quicksand]
-                                       [--schemes default|all] [--case REGEX] [--out validation/out]
-                                       [--list]
+                                       [--schemes default|all|NAME[,NAME]] [--case REGEX]
+                                       [--out validation/out] [--list]
 
 Writes OUT/summary.json (docs/results.md), OUT/convergence.csv and OUT/orders.csv (sweep cases),
 one folder per case with its runs; prints progress lines, then a table. Exit status 1 if any case
@@ -104,6 +104,15 @@ def observed_order(ns, errs):
     return -sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
 
 
+def parse_cards(text):
+    """`quicksand schemes --json` -> {kind: {name: card}}; a card holds the numeric claimed_order,
+    the traits and validation_tau (what the harness reads; never the prose)."""
+    out = {}
+    for card in json.loads(text):
+        out.setdefault(card["kind"], {})[card["name"]] = card
+    return out
+
+
 def parse_schemes(text):
     """`quicksand schemes` -> {kind: {name: order text}} (the first line of each entry)."""
     out = {}
@@ -130,15 +139,16 @@ class Solver:
     # a case's timeout_s is for a Release build; sanitizer builds set the factor (make test-sanitize)
     TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))
 
-    def __init__(self, binary):
+    def __init__(self, binary, extra_sets=()):
         self.bin = str(binary)
+        self.extra_sets = list(extra_sets)  # --set KEY=VALUE of the harness: after every case's own
 
     def schemes(self):
-        p = subprocess.run([self.bin, "schemes"], capture_output=True, text=True,
+        p = subprocess.run([self.bin, "schemes", "--json"], capture_output=True, text=True,
                            timeout=60 * self.TIME_SCALE)
         if p.returncode != 0:
-            raise CaseError(f"{self.bin} schemes: exit status {p.returncode}: {p.stderr.strip()}")
-        return parse_schemes(p.stdout)
+            raise CaseError(f"{self.bin} schemes --json: exit status {p.returncode}: {p.stderr.strip()}")
+        return parse_cards(p.stdout)
 
     def run(self, scene, out_dir, overrides, timeout):
         """Runs a scene; returns (exit status, stderr, wall time s). out_dir is emptied first so a
@@ -151,6 +161,8 @@ class Solver:
                 shutil.rmtree(p) if p.is_dir() else p.unlink()
         out_dir.mkdir(parents=True, exist_ok=True)
         cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet", "--overwrite"] + set_args(overrides)
+        for kv in self.extra_sets:
+            cmd += ["--set", kv]
         (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
         t0 = time.monotonic()
         timeout = timeout * self.TIME_SCALE
@@ -206,6 +218,8 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
     src = ref.get("source", "")
     if "value" in ref:
         return float(ref["value"]), src, 0.0
+    if "result_key" in ref:  # an exact answer the run itself computes from its own inputs
+        return float(dig(result, ref["result_key"])), src, 0.0
     if "file" in ref:
         p = resolve(case.dir, ref["file"])
         if not p.exists():
@@ -320,6 +334,8 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
     names = [own]
     if schemes_opt == "all" and case.cfg.get("cross_schemes", True):
         names += [s for s in registry.get("solid_boundary", {}) if s != own]
+    elif isinstance(schemes_opt, list) and case.cfg.get("cross_schemes", True):
+        names += [s for s in schemes_opt if s != own]
     per_scheme = mc.get("schemes", {})
     if (out / case.name).exists():
         shutil.rmtree(out / case.name)
@@ -345,8 +361,9 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
         p = observed_order([v for v, _ in pts], errs)
         # The least-squares slope hides a plateau or a sign change; the finest pair shows it.
         p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
-        claim_text = registry.get("solid_boundary", {}).get(s, "")
-        claimed = sc.get("claimed_order", mc.get("claimed_order", first_number(claim_text)))
+        card = registry.get("solid_boundary", {}).get(s, {})
+        claim_text = card.get("order", "")
+        claimed = sc.get("claimed_order", mc.get("claimed_order", card.get("claimed_order")))
         order_rows.append([s, case.name, p, claimed, sc.get("claim", mc.get("claim", claim_text)), p2])
         log(f"      observed order {fmt(p)}, finest pair {fmt(p2)} ({s}; claimed {fmt(claimed)})")
         gated = s == own or "tolerance" in sc
@@ -365,6 +382,100 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
                   "valid": all(r["valid"] for _, r in pts)}
             rows.append(row(label + ".order", "observed_order", rr, og["tolerance"], og["why"]))
     return rows
+
+
+def run_matrix_case(case, solver, mode, mc, out, names, registry, conv_rows, order_rows):
+    """A scheme-matrix case (matrix = true): it runs once per solid boundary asked, with the tau of
+    the scheme's card (validation_tau), and gates each by the bounds of the order the card claims
+    ([mode.claims."2"], [mode.claims."1"]): no gate names a scheme. A sweep also gates the observed
+    order: below claimed - shortfall it fails where the gate says so (second-order claims), else it
+    is flagged."""
+    rows = []
+    timeout = mc.get("timeout_s", case.cfg.get("timeout_s", 900))
+    sweep = mc.get("sweep")
+    if (out / case.name).exists():
+        shutil.rmtree(out / case.name)
+    for s in names:
+        card = registry["solid_boundary"][s]
+        claimed = card["claimed_order"]
+        gate = mc.get("claims", {}).get(f"{claimed:g}")
+        o = dict(case.cfg.get("set", {}))
+        o.update(mc.get("set", {}))
+        o["lattice.solid_boundary"] = s
+        o["lattice.tau"] = card["validation_tau"]
+        label = f"{case.name}@{s}"
+        if not sweep:
+            log(f"    run {label} ({mode}, tau {card['validation_tau']:g})")
+            r = one_run(case, solver, mode, o, out / case.name / s, timeout)
+            log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
+            if gate is None:
+                r["note"] = (r["note"] + "; " if r["note"] else "") + f"no bound for claimed order {claimed:g}: reported only"
+                rows.append(dict(row(label, metric_name(case), r, None, "", passed=r["valid"]), scheme=s, gated=False))
+            else:
+                rows.append(dict(row(label, metric_name(case), r, gate["tolerance"], gate["why"]), scheme=s, gated=True))
+            continue
+        key = sweep["key"]
+        pts = []
+        for v in sweep["values"]:
+            o2 = dict(o)
+            o2[key] = v
+            log(f"    run {label} ({mode}, tau {card['validation_tau']:g}) {key}={v}")
+            r = one_run(case, solver, mode, o2, out / case.name / f"{s}-{v}", timeout)
+            log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
+            pts.append((v, r))
+            conv_rows.append([case.name, s, v, r["value"], r["reference"], r["error"]])
+        errs = [r["error"] if r["error"] is not None else float("nan") for _, r in pts]
+        p = observed_order([v for v, _ in pts], errs)
+        p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
+        order_rows.append([s, case.name, p, claimed, card.get("order", ""), p2])
+        log(f"      observed order {fmt(p)}, finest pair {fmt(p2)} ({s}; claimed {fmt(claimed)})")
+        finest = dict(pts[-1][1])
+        finest["wall"] = sum(r["wall"] for _, r in pts)
+        valid = all(r["valid"] for _, r in pts)
+        if gate is None:
+            finest["note"] = (finest["note"] + "; " if finest["note"] else "") + f"no bound for claimed order {claimed:g}: reported only"
+            rows.append(dict(row(label, metric_name(case), finest, None, "", passed=finest["valid"]), scheme=s, gated=False))
+            continue
+        if "tolerance" in gate:
+            rows.append(dict(row(label, metric_name(case), finest, gate["tolerance"], gate["why"]), scheme=s, gated=True))
+        else:  # only the order is gated: the magnitude is the scheme's own constant
+            finest["note"] = (finest["note"] + "; " if finest["note"] else "") + "magnitude reported, the order gated"
+            rows.append(dict(row(label, metric_name(case), finest, None, gate.get("why", ""), passed=finest["valid"]),
+                             scheme=s, gated=False))
+        low = claimed - gate["order_shortfall"]
+        short = p is None or p < low
+        rr = {"value": p, "reference": claimed, "source": f"claimed order of {s} (quicksand schemes --json)", "wall": 0.0,
+              "error": (p - claimed) if p is not None else None, "valid": valid,
+              "note": (f"observed order {fmt(p)} below {low:g}" if short else "")}
+        fails = gate.get("order_fails", False)
+        ok = valid and (not short or not fails)
+        r_order = dict(row(label + ".order", "observed_order", rr, gate["order_shortfall"], gate["order_why"], passed=ok),
+                       scheme=s, gated=True)
+        if short and not fails:
+            r_order["flag"] = f"order shortfall: observed {fmt(p)} against the claimed {claimed:g} (flagged: a claim of order {claimed:g} is not failed on it)"
+        rows.append(r_order)
+    return rows
+
+
+def scheme_verdicts(rows, registry):
+    """One verdict per scheme that ran in the matrix: pass when every gated row passes; flags and
+    the observed orders listed."""
+    out = {}
+    for r in rows:
+        s = r.get("scheme")
+        if not s:
+            continue
+        v = out.setdefault(s, {"claimed_order": registry["solid_boundary"][s]["claimed_order"], "verdict": "pass",
+                               "checks": 0, "failed": [], "flags": [], "orders": {}})
+        v["checks"] += 1
+        if not r["pass"]:
+            v["failed"].append(r["case"])
+            v["verdict"] = "FAIL"
+        if r.get("flag"):
+            v["flags"].append(f"{r['case']}: {r['flag']}")
+        if r["metric"] == "observed_order":
+            v["orders"][r["case"].split("@")[0]] = r["value"]
+    return out
 
 
 def scene_value(scene, key):
@@ -454,8 +565,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mode", choices=["quick", "full"], required=True)
     ap.add_argument("--bin", default="build/bin/quicksand")
-    ap.add_argument("--schemes", choices=["default", "all"], default="default")
+    ap.add_argument("--schemes", default="default",
+                    help="default | all | NAME[,NAME]: the solid boundaries of the scheme matrix (default: every "
+                         "registered one) and the extra schemes of the sweep cases (all: every one)")
     ap.add_argument("--case", help="only cases whose name matches this regex")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a scene override for every run of every case, after the case's own (TOML value); "
+                         "e.g. a collision operator under test (the mutation suite)")
     ap.add_argument("--out", default=str(HERE / "out"))
     ap.add_argument("--list", action="store_true", help="list the cases of the mode and exit")
     a = ap.parse_args(argv)
@@ -475,7 +591,7 @@ def main(argv=None):
     if not binary.exists():
         print(f"validation: solver {binary} not found (build it first)", file=sys.stderr)
         return 2
-    solver = Solver(binary.resolve())
+    solver = Solver(binary.resolve(), a.set)
     out = Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     try:
@@ -483,6 +599,18 @@ def main(argv=None):
     except (CaseError, OSError, subprocess.SubprocessError) as e:
         print(f"validation: {e}", file=sys.stderr)
         return 2
+
+    solids = list(registry.get("solid_boundary", {}))
+    if a.schemes in ("default", "all"):
+        matrix_names, schemes_opt = solids, a.schemes
+    else:
+        matrix_names = [x.strip() for x in a.schemes.split(",") if x.strip()]
+        unknown = [x for x in matrix_names if x not in solids]
+        if unknown or not matrix_names:
+            print(f"validation: --schemes {a.schemes}: {', '.join(unknown) or 'no name'} is not a registered solid "
+                  f"boundary of {binary} (registered: {', '.join(solids)}; or default | all)", file=sys.stderr)
+            return 2
+        schemes_opt = matrix_names
 
     t_all = time.monotonic()
     rows, conv_rows, order_rows = [], [], []
@@ -494,8 +622,10 @@ def main(argv=None):
         try:
             if c.kind == "expect_error":
                 new = run_error_case(c, solver, a.mode, mc, out)
+            elif c.cfg.get("matrix"):
+                new = run_matrix_case(c, solver, a.mode, mc, out, matrix_names, registry, conv_rows, order_rows)
             else:
-                new = run_metric_case(c, solver, a.mode, mc, out, a.schemes, registry, conv_rows, order_rows)
+                new = run_metric_case(c, solver, a.mode, mc, out, schemes_opt, registry, conv_rows, order_rows)
         except CaseError as e:
             print(f"validation: {e}", file=sys.stderr)
             return 2
@@ -503,8 +633,10 @@ def main(argv=None):
         log(f"  {c.name}: {sum(r['pass'] for r in new)}/{len(new)} pass, {time.monotonic() - t0:.1f} s "
             f"(total {time.monotonic() - t_all:.0f} s)")
 
+    verdicts = scheme_verdicts(rows, registry)
     summary = {"commit": git_commit(), "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
-               "machine": socket.gethostname(), "mode": a.mode, "cases": rows}
+               "machine": socket.gethostname(), "mode": a.mode, "schemes_asked": a.schemes, "cases": rows,
+               "schemes": verdicts}
     (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False) + "\n")
     if conv_rows:
         write_csv(out / "convergence.csv", ["case", "scheme", "nodes_per_diameter", "value", "reference", "error"], conv_rows)
@@ -517,6 +649,16 @@ def main(argv=None):
         print("\nobserved orders (sweep cases): scheme, case, least squares, finest pair, claimed")
         for o in order_rows:
             print(f"  {o[0]:<20} {o[1]:<24} {fmt(o[2]):>8} {fmt(o[5]):>8} {fmt(o[3]):>6}")
+    if verdicts:
+        print("\nscheme verdicts (the scheme matrix: gates by claimed order, tau from each card)")
+        for s, v in verdicts.items():
+            orders = ", ".join(f"{k} {fmt(x)}" for k, x in v["orders"].items())
+            print(f"  {s:<24} claims {v['claimed_order']:g}: {v['verdict']} ({v['checks'] - len(v['failed'])}/{v['checks']} "
+                  f"checks; observed orders: {orders or '-'})")
+            for f in v["failed"]:
+                print(f"      failed: {f}")
+            for f in v["flags"]:
+                print(f"      flag: {f}")
     n_fail = sum(not r["pass"] for r in rows)
     print(f"\n{len(rows) - n_fail}/{len(rows)} pass, {time.monotonic() - t_all:.0f} s; wrote {out / 'summary.json'}")
     return 1 if n_fail else 0

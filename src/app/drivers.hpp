@@ -67,10 +67,11 @@ RunOutput run_quick(const scene::Reader& scene, const RunOptions& opt);
 // opt.out_dir becomes out/<scene name>. The warnings of the run are those printed from here on.
 RunOutput run_scene(const scene::Reader& scene, RunOptions opt);
 
-// Every registered collision operator, solid and pressure boundary (lbm::all_schemes(), without
-// the schemes' headers); `quicksand schemes` prints them.
+// Every registered collision operator, solid and pressure boundary (lbm/registry.hpp, without
+// the schemes' headers); `quicksand schemes [--json]` prints them, the JSON with the traits.
 std::vector<lbm::SchemeInfo> all_schemes();
-void print_schemes();
+io::Json scheme_card(const lbm::SchemeInfo& s);
+void print_schemes(bool json);
 
 // The key reference (scene/catalog.hpp) with the registered schemes: `quicksand keys [KIND]`
 // (markdown: docs/scene-reference.md, every kind) and `quicksand template KIND`. An empty kind: all.

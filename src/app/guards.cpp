@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "geometry/connectivity.hpp"
+#include "lbm/registry.hpp"
 
 namespace qs::app {
 
@@ -44,14 +45,13 @@ void warn_if_underresolved(const std::string& scene, double n, const std::string
         "measured sc-array drag is off by -29% (2.5 nodes) to -84% (1.9 nodes); give {} >= 3 (6 or more for errors "
         "under ~7%)",
         scene, n, key));
-  // Measured sc-array drag errors against Zick & Homsy at c = 0.125 (validation/, sc_drag_c0125).
-  const char* measured = solid_boundary == "bouzidi"
-                             ? "bouzidi gives -6.7% at 8, -2.4% at 12, -0.6% at 16 nodes"
-                             : "halfway bounce-back (TRT) gives -5.1% at 10, +5.9% at 16, +2.6% at 24 nodes";
+  // The measured errors per scheme and resolution are validation's (sc_drag_* cases, docs/measured-results.md).
+  const double order = lbm::scheme_info("solid_boundary", solid_boundary).claimed_order;
   Progress::warn(
-      "{}: the smallest grain has {:.1f} nodes per diameter (fewer than 6): measured sc-array drag errors are {}, so "
-      "expect errors above 7% and a staircase surface that can close pore throats; raise {}",
-      scene, n, measured, key);
+      "{}: the smallest grain has {:.1f} nodes per diameter (fewer than 6): {}'s drag error falls like 1/N^{:g} only "
+      "once a grain spans many nodes; below 6 expect errors above 7% (validation's sc_drag cases) and a staircase "
+      "surface that can close pore throats; raise {}",
+      scene, n, solid_boundary, order, key);
 }
 
 void refuse_zero_drive(const std::string& scene, double drive_si, const std::string& key) {

@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
   run->add_option("--log-json", log_json, "write every progress event to FILE, one JSON object a line (stage, step, "
                                           "fraction, eta_s, the line's numbers, time)");
   auto* schemes = app.add_subcommand("schemes", "list the registered collision operators and boundary schemes");
+  bool schemes_json = false;
+  schemes->add_flag("--json", schemes_json, "each scheme's card as JSON, with its traits and numeric claimed order");
   auto* keys = app.add_subcommand("keys", "list every scene key with its unit, default, range and meaning");
   keys->add_option("kind", kind, "flow | packing | quick_condition (default: all)");
   keys->add_flag("--markdown", markdown, "as docs/scene-reference.md (every kind unless one is given)");
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
 
   try {
     if (schemes->parsed()) {
-      qs::app::print_schemes();
+      qs::app::print_schemes(schemes_json);
       return 0;
     }
     qs::install_interrupt_handlers();

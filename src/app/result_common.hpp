@@ -12,7 +12,7 @@
 #include "core/progress.hpp"
 #include "core/units.hpp"
 #include "io/json_out.hpp"
-#include "lbm/schemes.hpp"
+#include "lbm/registry.hpp"
 #include "scene/flow_scene.hpp"
 
 namespace qs::app {
@@ -65,8 +65,15 @@ inline void write_result(OutputDir& out, io::Json& j) {
 
 // The registry's names, for the scene readers (scene/ does not see lbm/).
 inline scene::SchemeNames registered_schemes() {
-  return {lbm::names(lbm::infos(lbm::Collisions{})), lbm::names(lbm::infos(lbm::SolidBoundaries{})),
-          lbm::names(lbm::infos(lbm::PressureBoundaries{}))};
+  scene::SchemeNames n;
+  for (const auto& i : lbm::registered_schemes()) {
+    const std::string name(i.name);
+    if (i.kind == "collision") n.collision.push_back(name);
+    else if (i.kind == "solid_boundary") n.solid_boundary.push_back(name);
+    else n.pressure_boundary.push_back(name);
+    if (i.tau_free_steady) n.tau_free_steady.push_back(name);
+  }
+  return n;
 }
 
 inline io::Json units_json(const Units& u) {

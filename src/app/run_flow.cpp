@@ -17,7 +17,7 @@
 #include "geometry/grid.hpp"
 #include "io/json_out.hpp"
 #include "io/spheres_csv.hpp"
-#include "lbm/schemes.hpp"
+#include "lbm/registry.hpp"
 #include "lbm/solver.hpp"
 #include "lbm/steady.hpp"
 #include "scene/flow_scene.hpp"
@@ -50,6 +50,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   Stopwatch sw;
   geometry::Grid grid;
   std::vector<geometry::Sphere> spheres;
+  geometry::Pipe pipe;
   lbm::Face fx = lbm::Face::periodic, fy = lbm::Face::periodic, fz = lbm::Face::periodic;
   const bool pressure_driven = sc.drive.pressure_drop.has_value();
   double char_length = 0;  // for the Reynolds number
@@ -70,6 +71,13 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
       grid.nz = 1;
     }
     char_length = w;
+  } else if (geo.type == "pipe") {
+    grid.dx = geo.diameter / geo.nodes_per_diameter;
+    grid.nx = grid.ny = int(std::ceil(geo.nodes_per_diameter)) + 2;  // at least one solid layer around
+    grid.nz = 1;
+    pipe.radius = geo.diameter / 2;
+    pipe.axis = {grid.dx * (grid.nx / 2.0 + geo.offset[0]), grid.dx * (grid.ny / 2.0 + geo.offset[1])};
+    char_length = geo.diameter;
   } else if (geo.type == "sphere_array") {
     n_per_cell = geometry::spheres_per_cell(geo.arrangement);
     const double L = geo.diameter * std::cbrt(n_per_cell * M_PI / (6 * geo.solid_fraction));
@@ -119,10 +127,11 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const bool channel = geo.type == "channel" || geo.type == "duct";
   const std::string res_key = geo.type == "channel" ? "geometry.nodes_per_width"
                               : geo.type == "duct"  ? "geometry.nodes_per_side"
+                              : geo.type == "pipe"  ? "geometry.nodes_per_diameter"
                                                     : "lattice.nodes_per_d_min";
   const double resolution = geo.type == "channel"        ? geo.nodes_per_width
                             : geo.type == "duct"         ? geo.nodes_per_side
-                            : geo.type == "sphere_array" ? geo.nodes_per_diameter
+                            : geo.type == "sphere_array" || geo.type == "pipe" ? geo.nodes_per_diameter
                                                          : geo.nodes_per_d_min;
   if (opt.dry_run) {
     // Pressure faces: the drop diffuses along z through the pores (k: the plane channel's W^2/12, a
@@ -145,8 +154,9 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   }
   refuse_oversize_lattice(sc.name, plan, limit, res_key, resolution);
   OutputDir out = claim_output(reader, opt);
-  const bool want_q = sc.lattice.solid_boundary != "halfway_bounce_back";
-  lbm::DomainSpec domain = coupling::sphere_domain(spheres, grid, fx, fy, fz, want_q);
+  const bool want_q = lbm::scheme_info("solid_boundary", sc.lattice.solid_boundary).needs_wall_distance;
+  lbm::DomainSpec domain = geo.type == "pipe" ? coupling::pipe_domain(pipe, grid, want_q)
+                                              : coupling::sphere_domain(spheres, grid, fx, fy, fz, want_q);
   if (fz == lbm::Face::pressure)
     for (std::size_t c = 0; c < domain.solid.size(); ++c) {
       const std::size_t k = c / (std::size_t(grid.nx) * grid.ny);
@@ -180,7 +190,8 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   auto solver = lbm::make_solver(topo, schemes, cp);
   double G_lu = 0;  // driving gradient, lattice units (force density or pressure gradient)
   double dp_lu = 0;
-  const double Lz_lu = fz == lbm::Face::pressure ? grid.nz - 1 : grid.nz;  // distance over which dp acts
+  // distance over which dp acts (a pipe's periodic layer stands for geometry.length of pipe)
+  const double Lz_lu = fz == lbm::Face::pressure ? grid.nz - 1 : geo.type == "pipe" ? geo.length / grid.dx : grid.nz;
   if (pressure_driven) {
     dp_lu = units.pressure_to_lu(*sc.drive.pressure_drop);
     G_lu = dp_lu / Lz_lu;
@@ -191,7 +202,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   refuse_zero_drive(sc.name, pressure_driven ? *sc.drive.pressure_drop : *sc.drive.body_force,
                     pressure_driven ? "drive.pressure_drop" : "drive.body_force");
   warn_if_high_mach(sc.name, {std::abs(G_lu), units.nu_lu(), char_length / grid.dx, double(topo.size()) / double(topo.cells()),
-                              geo.type == "channel" || geo.type == "duct"});
+                              geo.type == "channel" || geo.type == "duct" || geo.type == "pipe"});
   if (geo.type == "sphere_array")
     warn_if_underresolved(sc.name, geo.diameter / grid.dx, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   else if (geo.type == "packing")
@@ -332,6 +343,22 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
     j["geometry"]["width"] = w;
     j["geometry"]["nodes"] = duct ? geo.nodes_per_side : geo.nodes_per_width;
   }
+  if (geo.type == "pipe") {
+    // Hagen-Poiseuille: Q = pi G R^4 / (8 mu); the lattice flux through the one periodic layer.
+    std::vector<double> rho, u;
+    solver->fields(rho, u);
+    double q_lu = 0;
+    for (std::size_t n = 0; n < topo.size(); ++n) q_lu += u[3 * n + 2];
+    const double G_si = units.force_density_to_si(G_lu), R = geo.diameter / 2;
+    const double Q = units.velocity_to_si(q_lu) * grid.dx * grid.dx;
+    const double Qex = M_PI * G_si * R * R * R * R / (8 * mu);
+    j["flow_rate"] = Q;
+    j["flow_rate_exact"] = Qex;
+    j["flow_rate_error"] = (Q - Qex) / Qex;
+    j["geometry"]["diameter"] = geo.diameter;
+    j["geometry"]["nodes_per_diameter"] = geo.nodes_per_diameter;
+    j["geometry"]["offset"] = geo.offset;
+  }
   if (geo.type == "packing") {
     Table fc{"forces", {"id", "d", "x", "y", "z", "fx", "fy", "fz"}, {}};
     for (std::size_t i = 0; i < spheres.size(); ++i) {
@@ -369,9 +396,30 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   return {std::move(j), std::move(tables)};
 }
 
-std::vector<lbm::SchemeInfo> all_schemes() { return lbm::all_schemes(); }
+std::vector<lbm::SchemeInfo> all_schemes() { return lbm::registered_schemes(); }
 
-void print_schemes() {
+io::Json scheme_card(const lbm::SchemeInfo& s) {
+  const auto str = [](std::string_view v) { return std::string(v); };
+  return {{"kind", str(s.kind)},
+          {"name", str(s.name)},
+          {"summary", str(s.summary)},
+          {"reference", str(s.reference)},
+          {"order", str(s.order)},
+          {"caveats", str(s.caveats)},
+          {"claimed_order", s.claimed_order},
+          {"needs_wall_distance", s.needs_wall_distance},
+          {"needs_second_node", s.needs_second_node},
+          {"tau_free_steady", s.tau_free_steady},
+          {"validation_tau", s.validation_tau}};
+}
+
+void print_schemes(bool json) {
+  if (json) {
+    io::Json l = io::Json::array();
+    for (const auto& s : all_schemes()) l.push_back(scheme_card(s));
+    fmt::print("{}\n", l.dump(1));
+    return;
+  }
   for (const auto& s : all_schemes()) {
     fmt::print("{:<18} {:<22} order {}\n", s.kind, s.name, s.order);
     fmt::print("{:<18} {:<22} {}\n", "", "", s.summary);

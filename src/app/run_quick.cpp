@@ -16,7 +16,7 @@
 #include "dem/psd.hpp"
 #include "io/json_out.hpp"
 #include "io/spheres_csv.hpp"
-#include "lbm/schemes.hpp"
+#include "lbm/registry.hpp"
 #include "scene/quick_scene.hpp"
 
 namespace qs::app {

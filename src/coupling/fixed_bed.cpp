@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "lbm/registry.hpp"
 
 namespace qs::coupling {
 
@@ -27,12 +28,26 @@ lbm::DomainSpec sphere_domain(const std::vector<geometry::Sphere>& spheres, cons
   return d;
 }
 
+lbm::DomainSpec pipe_domain(const geometry::Pipe& pipe, const geometry::Grid& g, bool wall_distances) {
+  lbm::DomainSpec d;
+  d.nx = g.nx;
+  d.ny = g.ny;
+  d.nz = g.nz;
+  d.solid = geometry::voxelize(pipe, g);
+  d.n_objects = 1;
+  if (wall_distances)
+    d.wall_distance = [pipe, g](int i, int j, int k, const int dir[3], int) {
+      return geometry::link_fraction(pipe, g, i, j, k, dir);
+    };
+  return d;
+}
+
 FixedBed::FixedBed(FixedBedSpec spec)
     : spec_(std::move(spec)),
       units_(Units::from_dx_tau(spec_.grid.dx, spec_.params.tau, spec_.nu, spec_.rho)) {
   const auto& g = spec_.grid;
   auto d = sphere_domain(spec_.spheres, g, lbm::Face::periodic, lbm::Face::periodic, lbm::Face::pressure,
-                         spec_.schemes.solid != "halfway_bounce_back");
+                         lbm::scheme_info("solid_boundary", spec_.schemes.solid).needs_wall_distance);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
       for (int k : {0, g.nz - 1})

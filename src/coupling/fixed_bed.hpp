@@ -30,6 +30,9 @@ namespace qs::coupling {
 lbm::DomainSpec sphere_domain(const std::vector<geometry::Sphere>& spheres, const geometry::Grid& g,
                               lbm::Face x, lbm::Face y, lbm::Face z, bool wall_distances);
 
+// A DomainSpec for a pipe along z (geometry::Pipe): the wall is object 0.
+lbm::DomainSpec pipe_domain(const geometry::Pipe& pipe, const geometry::Grid& g, bool wall_distances);
+
 struct FixedBedSpec {
   std::vector<geometry::Sphere> spheres;  // SI
   geometry::Grid grid;                    // periodic x, y; z bounded by two Zou-He faces

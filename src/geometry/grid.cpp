@@ -66,6 +66,30 @@ double link_fraction(const Sphere& s, const Grid& g, int i, int j, int k, const 
   return std::max(t, 1e-6);
 }
 
+std::vector<int32_t> voxelize(const Pipe& p, const Grid& g) {
+  std::vector<int32_t> solid(g.cells(), -1);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const Vec3 x = g.node(i, j, k);
+        const double dx = x[0] - p.axis[0], dy = x[1] - p.axis[1];
+        if (dx * dx + dy * dy >= p.radius * p.radius) solid[i + std::size_t(g.nx) * (j + std::size_t(g.ny) * k)] = 0;
+      }
+  return solid;
+}
+
+double link_fraction(const Pipe& p, const Grid& g, int i, int j, int k, const int dir[3]) {
+  const Vec3 x = g.node(i, j, k);
+  const double mx = x[0] - p.axis[0], my = x[1] - p.axis[1];
+  const double dx = g.dx * dir[0], dy = g.dx * dir[1];
+  // |m + t d|^2 = r^2 from inside (C < 0): the positive root.
+  const double A = dx * dx + dy * dy, B = 2 * (mx * dx + my * dy), C = mx * mx + my * my - p.radius * p.radius;
+  if (A == 0) return 0.5;
+  const double t = (-B + std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);
+  if (!(t > 0) || t > 1) return 0.5;
+  return std::max(t, 1e-6);
+}
+
 std::array<double, 3> to_lattice(const Vec3& x, const Grid& g) {
   return {(x[0] - g.origin[0]) / g.dx, (x[1] - g.origin[1]) / g.dx, (x[2] - g.origin[2]) / g.dx};
 }

@@ -36,6 +36,17 @@ std::vector<int32_t> voxelize(const std::vector<Sphere>& spheres, const Grid& g)
 // 1/2 if the ray misses (a node owned through overlap).
 double link_fraction(const Sphere& s, const Grid& g, int i, int j, int k, const int dir[3]);
 
+// A circular pipe along z: its axis through `axis` (x, y in m), its wall at `radius`. The fluid is
+// inside; every cell whose node lies outside (or on) the wall is solid, object 0.
+struct Pipe {
+  std::array<double, 2> axis{0, 0};  // m
+  double radius = 0;                 // m
+};
+std::vector<int32_t> voxelize(const Pipe& p, const Grid& g);
+// Fraction q in (0, 1] along the link from fluid node (i,j,k) in direction `dir` (to the wall) at
+// which the wall is crossed: |x + q d - axis| = radius in the x-y plane.
+double link_fraction(const Pipe& p, const Grid& g, int i, int j, int k, const int dir[3]);
+
 // Lattice coordinates of a point (node (i,j,k) at i+1/2, ...), as lbm/ expects for torques.
 std::array<double, 3> to_lattice(const Vec3& x, const Grid& g);
 

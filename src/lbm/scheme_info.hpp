@@ -12,14 +12,27 @@
 
 namespace qs::lbm {
 
-// The physics card every scheme carries; `quicksand schemes` prints it.
+// The physics card every scheme carries; `quicksand schemes [--json]` prints it. The traits below
+// it are what the rest of the code asks of a scheme: nothing outside the registry tests a name.
 struct SchemeInfo {
   std::string_view kind;       // collision | solid_boundary | pressure_boundary
   std::string_view name;       // the scene value
   std::string_view summary;    // the equation, in one line
   std::string_view reference;  // with DOI
-  std::string_view order;      // claimed order of accuracy
+  std::string_view order;      // claimed order of accuracy, in words (where it holds)
   std::string_view caveats;
+  // The order the validation harness holds the scheme to: solid boundaries in the location of a
+  // curved wall (what a sphere's drag sees), the others in the bulk.
+  double claimed_order = 0;
+  // Solid boundaries: reads Link::qw, the exact wall distance (computed only when some scheme does).
+  bool needs_wall_distance = false;
+  // Solid boundaries: reads the second fluid node behind a link (x - 2 c_q side of the wall).
+  bool needs_second_node = false;
+  // The steady state does not move with tau at a fixed magic parameter (TRT with link-wise
+  // bounce-back): a run may pick tau for convergence speed alone (the quick condition does).
+  bool tau_free_steady = false;
+  // The tau its accuracy claim is checked at (the validation harness's scheme matrix).
+  double validation_tau = 1.0;
 };
 
 // Parameters a collision operator may use (lattice units).

@@ -3,10 +3,11 @@
 // entry in the matching list below; the solver factory, `quicksand schemes`, the scene check and
 // the validation matrix all read these lists.
 //
-// A scheme kept outside src/ (a test's, an experiment's) needs no edit here: compile solver.cpp and
-// the app with -DQS_EXTRA_SCHEMES="path/to/file.hpp"; that file defines qs::lbm::ExtraSchemes
-// (derive from NoExtraSchemes, override the lists it adds to) and its types are appended to the
-// lists below. tests/unit/lbm/extra_scheme/ builds a quicksand this way.
+// A scheme kept outside src/ (a test's, an experiment's) needs no edit here: configure with
+// cmake -DQS_EXTRA_SCHEMES=path/to/file.hpp (a ;-list for several); each file defines
+// qs::lbm::ExtraSchemes (derive from NoExtraSchemes, override the lists it adds to) and its types
+// are appended to the lists below (cmake/extra_schemes.cmake joins several files). The registry
+// is compiled in solver.cpp (lbm/registry.hpp): the rest of the code asks it for traits.
 #include <string>
 #include <vector>
 
@@ -39,7 +40,9 @@ struct NoExtraSchemes {
 
 }  // namespace qs::lbm
 
-#ifdef QS_EXTRA_SCHEMES
+#if defined(QS_TEST_SCHEMES_HEADER)  // the tests' quicksand_extra_scheme (tests/unit/lbm/CMakeLists.txt)
+#include QS_TEST_SCHEMES_HEADER
+#elif defined(QS_EXTRA_SCHEMES)
 #include QS_EXTRA_SCHEMES
 #else
 namespace qs::lbm {

@@ -13,6 +13,7 @@
 
 #include "lbm/d3q19.hpp"
 #include "lbm/equilibrium.hpp"
+#include "lbm/registry.hpp"
 #include "lbm/schemes.hpp"
 
 namespace qs::lbm {
@@ -524,6 +525,20 @@ class Solver final : public FlowSolver {
   long steps_ = 0;
 };
 
+// Schemes from QS_EXTRA_SCHEMES are built only with the shipped schemes of the other two lists,
+// and in double: their cross products with each other and in float would multiply this file's
+// compile time (each combination is a kernel) for runs nobody makes.
+template <class T, class... L>
+constexpr bool in_list(TypeList<L...>) {
+  return (std::is_same_v<T, L> || ...);
+}
+template <class Real, class C, class S, class P>
+constexpr bool built_combination() {
+  const int extras = int(in_list<C>(ExtraSchemes::collisions{})) + int(in_list<S>(ExtraSchemes::solid_boundaries{})) +
+                     int(in_list<P>(ExtraSchemes::pressure_boundaries{}));
+  return extras == 0 || (extras == 1 && std::is_same_v<Real, double>);
+}
+
 // Registry dispatch: find the type whose info.name matches, once.
 template <class F, class... T>
 bool pick(TypeList<T...>, const std::string& name, F&& f) {
@@ -537,12 +552,17 @@ std::unique_ptr<FlowSolver> make_solver(const Topology& topo, const SchemeChoice
   auto with_real = [&](auto* real_tag) {
     using Real = std::remove_pointer_t<decltype(real_tag)>;
     const bool okc = pick(Collisions{}, s.collision, [&](auto* c) {
-      using C = std::remove_pointer_t<decltype(c)>;
+      using C = std::remove_pointer_t<std::remove_reference_t<decltype(c)>>;  // (GCC 12 sees a reference here)
       const bool oks = pick(SolidBoundaries{}, s.solid, [&](auto* sb) {
-        using S = std::remove_pointer_t<decltype(sb)>;
+        using S = std::remove_pointer_t<std::remove_reference_t<decltype(sb)>>;
         const bool okp = pick(PressureBoundaries{}, s.pressure, [&](auto* pb) {
-          using P = std::remove_pointer_t<decltype(pb)>;
-          out = std::make_unique<Solver<Real, C, S, P>>(topo, s, p);
+          using P = std::remove_pointer_t<std::remove_reference_t<decltype(pb)>>;
+          if constexpr (built_combination<Real, C, S, P>())
+            out = std::make_unique<Solver<Real, C, S, P>>(topo, s, p);
+          else
+            throw std::invalid_argument("the extra schemes '" + s.collision + "', '" + s.solid + "', '" + s.pressure +
+                                        "' (" + s.precision + ") are not built together: an extra scheme (QS_EXTRA_SCHEMES) "
+                                        "runs in double, with the shipped schemes of the other lists");
         });
         if (!okp) throw std::invalid_argument("unknown pressure boundary '" + s.pressure + "'");
       });
@@ -553,6 +573,22 @@ std::unique_ptr<FlowSolver> make_solver(const Topology& topo, const SchemeChoice
   if (s.precision == "double") with_real(static_cast<double*>(nullptr));
   else if (s.precision == "float") with_real(static_cast<float*>(nullptr));
   else throw std::invalid_argument("unknown precision '" + s.precision + "' (double | float)");
+  return out;
+}
+
+std::vector<SchemeInfo> registered_schemes() { return all_schemes(); }
+
+const SchemeInfo& scheme_info(std::string_view kind, std::string_view name) {
+  static const std::vector<SchemeInfo> all = all_schemes();
+  for (const auto& i : all)
+    if (i.kind == kind && i.name == name) return i;
+  throw std::invalid_argument("no " + std::string(kind) + " '" + std::string(name) + "' is registered");
+}
+
+std::vector<std::string_view> scheme_names(std::string_view kind) {
+  std::vector<std::string_view> out;
+  for (const auto& i : all_schemes())
+    if (i.kind == kind) out.push_back(i.name);
   return out;
 }
 

@@ -54,6 +54,7 @@ pressure_drop = 1.0e-4
          "\"sphere_array\"",
          {{"\"channel\"", {}, {"geometry.type=\"channel\"", "geometry.width=1.0e-3", "geometry.nodes_per_width=16"}},
           {"\"duct\"", {}, {"geometry.type=\"duct\"", "geometry.side=1.0e-3", "geometry.nodes_per_side=16"}},
+          {"\"pipe\"", {}, {"geometry.type=\"pipe\"", "geometry.diameter=1.0e-3", "geometry.nodes_per_diameter=16.3"}},
           {"\"packing\"",
            {},
            {"geometry.type=\"packing\"", "geometry.file=\"spheres.csv\"", "geometry.box=[2.0e-3, 2.0e-3, 3.0e-3]"}}}},

@@ -51,8 +51,9 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   s.run = read_run(r);
   s.output = read_output(r, false);
   auto& g = s.geometry;
-  g.type = r.choice("geometry.type", {"channel", "duct", "sphere_array", "packing"},
-                    Doc{"what the fluid flows through: plates, a square duct, a periodic array of spheres, a packing file"});
+  g.type = r.choice("geometry.type", {"channel", "duct", "pipe", "sphere_array", "packing"},
+                    Doc{"what the fluid flows through: plates, a square duct, a circular pipe, a periodic array of "
+                        "spheres, a packing file"});
   // The resolution of the grains, in every kind under one name (the old names still read, with a warning).
   const Doc nodes_doc{"lattice nodes per diameter of the smallest grain (of the spheres in an array)",
                       "required, or lattice.accuracy's"};
@@ -68,6 +69,18 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
                                      {"lattice nodes across a side"}));
     g.length = r.number("geometry.length", g.side, "m", Range::positive(),
                         {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
+  } else if (g.type == "pipe") {
+    // A curved wall with an exact answer (Hagen-Poiseuille): every wall distance q in (0, 1]
+    // occurs, which a plane wall midway between nodes never tests.
+    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"inner diameter of the pipe"});
+    g.nodes_per_diameter = r.number("geometry.nodes_per_diameter", "", Range::closed(4, 100000),
+                                    {"lattice spacings across the pipe's diameter (fractional: the wall cuts links "
+                                     "at other distances)"});
+    g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
+                      {"shift of the pipe's axis against the lattice (x, y; z is ignored)"});
+    g.length = r.number("geometry.length", g.diameter, "m", Range::positive(),
+                        {"length over which drive.pressure_drop acts (the pipe runs one periodic layer: the drop "
+                         "is applied as the equivalent body force)", "the diameter"});
   } else if (g.type == "sphere_array") {
     g.arrangement = r.choice("geometry.arrangement", {"sc", "bcc", "fcc"}, "sc",
                              {"the array's unit cell: simple, body-centred or face-centred cubic"});
@@ -75,13 +88,14 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
                                                                                    : std::sqrt(2.0) * M_PI / 6;
     g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true},
                                 {"volume fraction of the spheres (below touching: pi/6 sc, sqrt(3) pi/8 bcc, sqrt(2) pi/6 fcc)"});
-    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"diameter of the spheres"});
+    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"diameter of the spheres (of a pipe: its bore)"});
     r.alias("geometry.nodes_per_diameter", "lattice.nodes_per_d_min");
     g.nodes_per_diameter = s.lattice.accuracy.nodes > 0
                                ? r.number("lattice.nodes_per_d_min", s.lattice.accuracy.nodes, "", Range::closed(2, 10000), nodes_doc)
                                : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), nodes_doc);
     g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
-                      {"shift of the spheres against the lattice (tests how the result depends on where the walls cut)"});
+                      {"shift of the spheres (a pipe's axis) against the lattice (tests how the result depends on "
+                       "where the walls cut)"});
   } else {
     g.file = r.path("geometry.file", {"spheres CSV (x,y,z,d in m, a header line), e.g. a packing run's spheres.csv"});
     const auto b = r.numbers("geometry.box", "m", Range::positive(),

@@ -13,6 +13,13 @@ namespace qs::scene {
 // Names the registry knows; the driver passes them in so that scene/ stays free of lbm/.
 struct SchemeNames {
   std::vector<std::string> collision, solid_boundary, pressure_boundary;
+  // schemes whose steady state does not move with tau (SchemeInfo::tau_free_steady)
+  std::vector<std::string> tau_free_steady;
+  bool is_tau_free(const std::string& name) const {
+    for (const auto& n : tau_free_steady)
+      if (n == name) return true;
+    return false;
+  }
 };
 
 // [lattice] accuracy = "fast" | "balanced" | "accurate": defaults for the solid boundary and the
@@ -52,7 +59,7 @@ struct LatticeSpec {
 LatticeSpec read_lattice(const Reader& r, const SchemeNames& names);
 
 struct GeometrySpec {
-  std::string type;  // channel | duct | sphere_array | packing
+  std::string type;  // channel | duct | pipe | sphere_array | packing
   // channel
   double width = 0;
   int nodes_per_width = 0;
@@ -61,6 +68,7 @@ struct GeometrySpec {
   int nodes_per_side = 0;
   // channel/duct: length along z (pressure-driven only), m; default = width (side)
   double length = 0;
+  // pipe: diameter (m) and nodes_per_diameter (may be fractional: where the wall cuts the links)
   // sphere_array
   std::string arrangement = "sc";
   double solid_fraction = 0;

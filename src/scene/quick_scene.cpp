@@ -36,11 +36,13 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   // Below 0.7 a staggered mode (u_z alternating layer by layer) decays more slowly as nu falls).
   // The grains' forces move by < 3e-5 of the mean grain force, the total by < 1e-6 (0.8 against 1);
   // the flux by 3e-4 (the lattice density varies less: the drive scales with nu^2, quick_condition.cpp).
-  // The other schemes' walls move with tau: they keep tau = 1.
-  if (!r.has("lattice.tau") && s.lattice.collision == "trt" && s.lattice.solid_boundary == "halfway_bounce_back")
+  // Schemes whose walls move with tau (SchemeInfo::tau_free_steady false) keep tau = 1.
+  if (!r.has("lattice.tau") && names.is_tau_free(s.lattice.collision) && names.is_tau_free(s.lattice.solid_boundary))
     s.lattice.tau = kQuickTau;
   r.set_default("lattice.tau", s.lattice.tau,
-                fmt::format("{:g} with TRT and halfway bounce-back, else {:g}", kQuickTau, LatticeSpec{}.tau));
+                fmt::format("{:g} where the collision and the solid boundary give a tau-free steady state (TRT with "
+                            "halfway bounce-back), else {:g}",
+                            kQuickTau, LatticeSpec{}.tau));
   if (s.lattice.accuracy.nodes_packing > 0) s.nodes_per_d_min = s.lattice.accuracy.nodes_packing;
   const std::string nodes_default = fmt::format("{:g}, or lattice.accuracy's", QuickScene{}.nodes_per_d_min);
   s.nodes_per_d_min = r.number("lattice.nodes_per_d_min", s.nodes_per_d_min, "", Range::closed(2, 1000),

@@ -25,9 +25,15 @@
 namespace {
 
 const qs::scene::SchemeNames& names() {
-  static const qs::scene::SchemeNames n{qs::lbm::names(qs::lbm::infos(qs::lbm::Collisions{})),
-                                        qs::lbm::names(qs::lbm::infos(qs::lbm::SolidBoundaries{})),
-                                        qs::lbm::names(qs::lbm::infos(qs::lbm::PressureBoundaries{}))};
+  static const qs::scene::SchemeNames n = [] {
+    qs::scene::SchemeNames s{qs::lbm::names(qs::lbm::infos(qs::lbm::Collisions{})),
+                             qs::lbm::names(qs::lbm::infos(qs::lbm::SolidBoundaries{})),
+                             qs::lbm::names(qs::lbm::infos(qs::lbm::PressureBoundaries{})),
+                             {}};
+    for (const auto& i : qs::lbm::all_schemes())
+      if (i.tau_free_steady) s.tau_free_steady.emplace_back(i.name);
+    return s;
+  }();
   return n;
 }
 

@@ -19,7 +19,9 @@ struct HalfwayBounceBack {
                                    "f_q(x, t+1) = f*_opp(q)(x, t)",
                                    "Ladd 1994, doi:10.1017/S0022112094001771",
                                    "2 for walls midway between nodes; 1 in the location of curved walls",
-                                   "staircase geometry; wall position depends on tau with BGK"};
+                                   "staircase geometry; wall position depends on tau with BGK",
+                                   /*claimed_order=*/1, /*needs_wall_distance=*/false, /*needs_second_node=*/false,
+                                   /*tau_free_steady=*/true, /*validation_tau=*/1.0};
   // incoming() is f*_opp(q)(x): the simd sweep takes it from its pull plan (solver.cpp).
   static constexpr bool kHalfway = true;
   template <class Real>

@@ -23,7 +23,8 @@ struct Regularized {
   static constexpr SchemeInfo info{"pressure_boundary", "regularized",
                                    "face node rebuilt as feq(rho_w, u) + w/(2 cs^4) Q:Pi_neq, Pi_neq from non-eq bounce-back",
                                    "Latt, Chopard, Malaspinas, Deville & Michler 2008, doi:10.1103/PhysRevE.77.056703",
-                                   "2", "face nodes must be fluid; u_x = u_y = 0 imposed on the face; filters ghost modes there"};
+                                   "2", "face nodes must be fluid; u_x = u_y = 0 imposed on the face; filters ghost modes there",
+                                   /*claimed_order=*/2};
   // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1). f: shifted
   // populations; drho: the imposed density minus rho0 = 1.
   template <class Real>

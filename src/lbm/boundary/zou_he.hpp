@@ -16,7 +16,7 @@ struct ZouHe {
   static constexpr SchemeInfo info{"pressure_boundary", "zou_he",
                                    "unknown f_i = f_opp + rho (c_i.u)/w-scaled - transverse corrections; rho imposed",
                                    "Zou & He 1997, doi:10.1063/1.869307; Hecht & Harting 2010, doi:10.1088/1742-5468/2010/01/P01018",
-                                   "2", "face nodes must be fluid; u_x = u_y = 0 imposed on the face"};
+                                   "2", "face nodes must be fluid; u_x = u_y = 0 imposed on the face", /*claimed_order=*/2};
   // side 0: z-min face (unknowns have c_z = +1), side 1: z-max face (c_z = -1). f: shifted
   // populations; drho: the imposed density minus rho0 = 1.
   template <class Real>

@@ -15,7 +15,8 @@ struct Bgk {
   static constexpr SchemeInfo info{"collision", "bgk", "f <- f - (f - feq)/tau + (1 - 1/(2 tau)) S_Guo",
                                    "Qian, d'Humieres & Lallemand 1992, doi:10.1209/0295-5075/17/6/001",
                                    "2 (bulk); wall location tau-dependent",
-                                   "permeability depends on tau; unstable as tau -> 1/2 at high Mach"};
+                                   "permeability depends on tau; unstable as tau -> 1/2 at high Mach",
+                                   /*claimed_order=*/2};
   double omega;
   explicit Bgk(const CollisionParams& p) : omega(1.0 / p.tau) {}
 

@@ -128,7 +128,8 @@ struct Mrt {
                                    "eps/pi 1.4, q 1.2, m 1.98; Guo forcing in moment space",
                                    "d'Humieres et al. 2002, doi:10.1098/rsta.2001.1955",
                                    "2; halfway wall slip as TRT with Lambda = 0.0871 (tau - 1/2) (tau-dependent)",
-                                   "about the cost of TRT per node (measured 0.8-1.0x); bulk viscosity set by lattice.bulk_tau"};
+                                   "about the cost of TRT per node; bulk viscosity set by lattice.bulk_tau",
+                                   /*claimed_order=*/2};
   static constexpr double kEps = 1.4, kQ = 1.2, kPi = 1.4, kM = 1.98;  // d'Humieres et al. 2002, Eq. (3.7)
   double s[19];
   explicit Mrt(const CollisionParams& p) {

@@ -15,7 +15,9 @@ struct Trt {
                                    "f+/- relax with omega+ = 1/tau, omega- from Lambda (default 3/16); Guo forcing split by parity",
                                    "Ginzburg, Verhaeghe & d'Humieres 2008, doi:10.4208/cicp.2008.v3.p427",
                                    "2; wall exactly halfway for axis-parallel walls at Lambda = 3/16",
-                                   "curved (staircase) walls remain first-order in their location"};
+                                   "curved (staircase) walls remain first-order in their location",
+                                   /*claimed_order=*/2, /*needs_wall_distance=*/false, /*needs_second_node=*/false,
+                                   /*tau_free_steady=*/true};
   double omega_p, omega_m;
   explicit Trt(const CollisionParams& p)
       : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}

@@ -21,7 +21,9 @@ struct TestBounceBack {
                                    "f_q(x, t+1) = f*_opp(q)(x, t) (test-only copy of halfway_bounce_back)",
                                    "Ladd 1994, doi:10.1017/S0022112094001771",
                                    "2 for walls midway between nodes; 1 in the location of curved walls",
-                                   "test-only scheme (tests/unit/lbm/extra_scheme), registered via QS_EXTRA_SCHEMES"};
+                                   "test-only scheme (tests/unit/lbm/extra_scheme), registered via QS_EXTRA_SCHEMES",
+                                   /*claimed_order=*/1, /*needs_wall_distance=*/false, /*needs_second_node=*/false,
+                                   /*tau_free_steady=*/true};
   template <class Real>
   static inline Real incoming(const Real* A, std::size_t N, const int32_t* /*nbr*/, std::size_t n, int q,
                               const Link& /*l*/) {
