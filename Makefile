@@ -8,7 +8,7 @@ SCHEMES ?= default
 # Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-sanitize fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
+.PHONY: all deps build test test-sanitize try-scheme fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
 
 all: build
 
@@ -53,6 +53,18 @@ fuzz: deps
 	cd build-fuzz && bin/fuzz_inputs -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
 	  -print_final_stats=1 corpus $(CURDIR)/tests/fuzz/corpus
 
+# A scheme under development, in one file: a build with it (build-try/), the LBM unit tests (which
+# sweep every registered scheme), then the scheme matrix of the quick harness for the schemes the
+# file adds, with a verdict per scheme (build-try/validation/summary.json).
+try-scheme: deps
+	@test -n "$(FILE)" || { echo "usage: make try-scheme FILE=path/to/scheme.hpp"; exit 2; }
+	@test -f "$(FILE)" || { echo "try-scheme: $(FILE) not found"; exit 2; }
+	cmake -S . -B build-try -DCMAKE_BUILD_TYPE=Release -DQS_PYTHON=OFF "-DQS_EXTRA_SCHEMES=$(abspath $(FILE))"
+	cmake --build build-try -j $(JOBS) --target quicksand test_lbm
+	build-try/bin/test_lbm --gtest_brief=1
+	$(PY) validation/run.py --mode quick --bin build-try/bin/quicksand --schemes extra --case '^scheme_' \
+	  --out build-try/validation
+
 # The main job: the paper's scene at a resolution that runs in minutes on 2 cores.
 run: build
 	$(BIN) run scenes/quick/paper-200.toml --out out/paper-200 --overwrite
@@ -67,9 +79,12 @@ validate: build
 	@scripts/install-deps.sh validate
 	$(PY) reference_cases/regenerate.py --keep-incomplete
 	@# The history records failing runs too (that is what the nightly report is for); the
-	@# target still exits with the harness's status.
+	@# target still exits with the harness's status. Then the mutation table: which case catches
+	@# which planted defect (tests/mutants; the binaries are the build's test targets).
 	$(PY) validation/run.py --mode full --bin $(BIN) --schemes $(SCHEMES); s=$$?; \
-	  $(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY); exit $$s
+	  $(PY) reports/history.py append --summary validation/out/summary.json --db $(HISTORY); \
+	  $(PY) tests/mutants/run_mutants.py --table --bin-dir $(BUILD)/bin --extra $(BUILD)/bin/quicksand_extra_scheme \
+	    --out validation/out/mutants || s=1; exit $$s
 
 # Regenerate every external reference whose inputs changed, incomplete ones included (long).
 references:

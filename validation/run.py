@@ -2,7 +2,7 @@
 """Run the validation cases: every validation/<case>/case.toml that declares the mode.
 
     /usr/bin/python3 validation/run.py --mode quick|full [--bin build/bin/quicksand]
-                                       [--schemes default|all|NAME[,NAME]] [--case REGEX]
+                                       [--schemes default|all|extra|NAME[,NAME]] [--case REGEX]
                                        [--out validation/out] [--list]
 
 Writes OUT/summary.json (docs/results.md), OUT/convergence.csv and OUT/orders.csv (sweep cases),
@@ -566,8 +566,9 @@ def main(argv=None):
     ap.add_argument("--mode", choices=["quick", "full"], required=True)
     ap.add_argument("--bin", default="build/bin/quicksand")
     ap.add_argument("--schemes", default="default",
-                    help="default | all | NAME[,NAME]: the solid boundaries of the scheme matrix (default: every "
-                         "registered one) and the extra schemes of the sweep cases (all: every one)")
+                    help="default | all | extra | NAME[,NAME]: the solid boundaries of the scheme matrix (default: "
+                         "every registered one; extra: those built in with QS_EXTRA_SCHEMES) and the extra schemes "
+                         "of the sweep cases (all: every one)")
     ap.add_argument("--case", help="only cases whose name matches this regex")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a scene override for every run of every case, after the case's own (TOML value); "
@@ -604,7 +605,10 @@ def main(argv=None):
     if a.schemes in ("default", "all"):
         matrix_names, schemes_opt = solids, a.schemes
     else:
-        matrix_names = [x.strip() for x in a.schemes.split(",") if x.strip()]
+        if a.schemes == "extra":  # those the binary got from QS_EXTRA_SCHEMES (make try-scheme)
+            matrix_names = [n for n, c in registry.get("solid_boundary", {}).items() if c.get("extra")]
+        else:
+            matrix_names = [x.strip() for x in a.schemes.split(",") if x.strip()]
         unknown = [x for x in matrix_names if x not in solids]
         if unknown or not matrix_names:
             print(f"validation: --schemes {a.schemes}: {', '.join(unknown) or 'no name'} is not a registered solid "

@@ -410,7 +410,8 @@ io::Json scheme_card(const lbm::SchemeInfo& s) {
           {"needs_wall_distance", s.needs_wall_distance},
           {"needs_second_node", s.needs_second_node},
           {"tau_free_steady", s.tau_free_steady},
-          {"validation_tau", s.validation_tau}};
+          {"validation_tau", s.validation_tau},
+          {"extra", lbm::is_extra_scheme(s.kind, s.name)}};
 }
 
 void print_schemes(bool json) {

@@ -13,6 +13,8 @@ namespace qs::lbm {
 std::vector<SchemeInfo> registered_schemes();
 // The card of the scheme registered under kind and name; std::invalid_argument otherwise.
 const SchemeInfo& scheme_info(std::string_view kind, std::string_view name);
+// Whether the scheme came from QS_EXTRA_SCHEMES (not a shipped one).
+bool is_extra_scheme(std::string_view kind, std::string_view name);
 // The names registered under kind.
 std::vector<std::string_view> scheme_names(std::string_view kind);
 

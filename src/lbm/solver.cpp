@@ -585,6 +585,20 @@ const SchemeInfo& scheme_info(std::string_view kind, std::string_view name) {
   throw std::invalid_argument("no " + std::string(kind) + " '" + std::string(name) + "' is registered");
 }
 
+bool is_extra_scheme(std::string_view kind, std::string_view name) {
+  static const std::vector<SchemeInfo> extra = [] {
+    auto a = infos(ExtraSchemes::collisions{});
+    auto b = infos(ExtraSchemes::solid_boundaries{});
+    auto c = infos(ExtraSchemes::pressure_boundaries{});
+    a.insert(a.end(), b.begin(), b.end());
+    a.insert(a.end(), c.begin(), c.end());
+    return a;
+  }();
+  for (const auto& i : extra)
+    if (i.kind == kind && i.name == name) return true;
+  return false;
+}
+
 std::vector<std::string_view> scheme_names(std::string_view kind) {
   std::vector<std::string_view> out;
   for (const auto& i : all_schemes())
