@@ -69,8 +69,20 @@ def resolve(case_dir, p):
 
 
 def dig(obj, path):
-    """obj['a']['b'][0] for path 'a.b.0'."""
-    for part in str(path).split("."):
+    """obj['a']['b'][0] for path 'a.b.0'; 'cases[solid_fraction=0.216,cells_per_edge=48].K' picks the
+    one element of the list 'cases' with those fields (stored references are read by key, never
+    by position)."""
+    for part in re.findall(r"[^.\[]+(?:\[[^\]]*\])?", str(path)):
+        sel = re.fullmatch(r"([^\[]+)\[([^\]]*)\]", part)
+        if sel:
+            items = dig(obj, sel.group(1))
+            want = dict(kv.split("=", 1) for kv in sel.group(2).split(","))
+            hit = [x for x in items if all(k in x and math.isclose(float(x[k]), float(v), rel_tol=1e-9)
+                                           for k, v in want.items())]
+            if len(hit) != 1:
+                raise KeyError(f"{path}: {len(hit)} entries of {sel.group(1)} match {want}")
+            obj = hit[0]
+            continue
         if isinstance(obj, list):
             obj = obj[int(part)]
         elif isinstance(obj, dict) and part in obj:
@@ -224,6 +236,7 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
         p = resolve(case.dir, ref["file"])
         if not p.exists():
             raise CaseError(f"{case.name}: reference file {p} not found")
+        src_note = check_provenance(case, p)
         if p.suffix == ".csv":
             with open(p, newline="") as f:
                 rows = list(csv.DictReader(l for l in f if not l.startswith("#")))  # '#': the source line
@@ -231,9 +244,10 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
             hit = [r for r in rows if all(math.isclose(float(r[k]), float(v), rel_tol=1e-9) for k, v in match.items())]
             if len(hit) != 1:
                 raise CaseError(f"{case.name}: {p.name}: {len(hit)} rows match {match}")
-            return float(hit[0][ref["column"]]), src or f"{p.name} ({ref['column']} at {match})", 0.0
+            return float(hit[0][ref["column"]]), (src or f"{p.name} ({ref['column']} at {match})") + src_note, 0.0
         data = json.loads(p.read_text())
-        return float(dig(data, ref["key"])), src or f"{p.relative_to(ROOT) if ROOT in p.parents else p}: {ref['key']}", 0.0
+        return (float(dig(data, ref["key"])),
+                (src or f"{p.relative_to(ROOT) if ROOT in p.parents else p}: {ref['key']}") + src_note, 0.0)
     if "function" in ref:
         f = getattr(metrics, ref["function"], None)
         if f is None:
@@ -255,6 +269,25 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
         v, _ = evaluate_metric(case, r2, rundir_ref)
         return v, src or f"same scene with {ref['run']}", wall
     raise CaseError(f"{case.name}: [reference] needs value, file, function or run")
+
+
+def check_provenance(case, path):
+    """A stored reference with a provenance.json beside it: the sha256 it records for the file must
+    match (else the case cannot run); an incomplete reference says so in every row that uses it."""
+    prov = path.parent / "provenance.json"
+    if not prov.exists():
+        return ""
+    meta = json.loads(prov.read_text())
+    out = meta.get("outputs", {}).get(path.name)
+    if out and "sha256" in out:
+        import hashlib
+        got = hashlib.sha256(path.read_bytes()).hexdigest()
+        if got != out["sha256"]:
+            raise CaseError(f"{case.name}: {path} has sha256 {got[:12]}..., its provenance.json records "
+                            f"{out['sha256'][:12]}...: regenerate the reference (reference_cases/regenerate.py)")
+    if meta.get("complete") is False:
+        return f" [reference incomplete: {meta.get('note', '')[:120]}]"
+    return ""
 
 
 def error_of(case, value, reference):
@@ -298,7 +331,11 @@ def one_run(case, solver, mode, overrides, out_dir, timeout):
         return res
     res.update(value=value, reference=ref, source=src, error=error_of(case, value, ref), wall=wall + w2, valid=True)
     if result.get("converged") is False:  # a state still moving is not a measurement
-        res["note"] = f"not converged after {result.get('steps')} steps (residual {result.get('residual')})"
+        if isinstance(result.get("convergence"), dict):  # a quick condition: which stage did not
+            failed = [k for k, v in result["convergence"].items() if v is False]
+            res["note"] = f"not converged: {', '.join(failed)}"
+        else:
+            res["note"] = f"not converged after {result.get('steps')} steps (residual {result.get('residual')})"
         res["valid"] = False
     return res
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 
 #include "app/checkpoint.hpp"
 #include "app/deposition.hpp"
@@ -77,6 +78,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   reader.finish();
   Progress progress(opt.quiet);
   std::vector<coupling::Stage> pre;
+  // null: not known (grains from a file, or a resumed run whose deposition ran before)
+  std::optional<bool> deposition_converged;
 
   // ---- the packing
   Stopwatch sw;
@@ -135,6 +138,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
                   sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
     const auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress);
+    deposition_converged = true;
+    for (const auto& s : dep.stages) deposition_converged = deposition_converged && s.relax.converged;
     const auto pos = dep.sim.wrapped_positions();
     for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
   }
@@ -234,6 +239,18 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   if (sc.output.ramp_series) write_ramp_series(out, R, progress);
   io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
   j["resumed"] = opt.resume;
+  // Every stage that must reach its equilibrium did, and the ramp reached onset: a result with
+  // converged = false is not a measurement (validation fails such a case whatever its numbers).
+  bool ramp_relaxed = true;
+  for (const auto& p : R.ramp)
+    if (!p.moving) ramp_relaxed = ramp_relaxed && p.converged;
+  const bool onset = std::isfinite(R.i_c_motion);
+  j["converged"] = deposition_converged.value_or(true) && R.rest_converged && R.reference.converged && ramp_relaxed && onset;
+  j["convergence"] = {{"deposition", deposition_converged ? io::Json(*deposition_converged) : io::Json(nullptr)},
+                      {"rest", R.rest_converged},
+                      {"reference_flow", R.reference.converged},
+                      {"ramp_before_onset", ramp_relaxed},
+                      {"onset_reached", onset}};
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
   j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;

@@ -138,6 +138,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   });
   pr.tick("dem_rest", rp0.status(rel0.steps, rel0.final, true), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}",
           rel0.steps, rel0.final.unbalanced_force_ratio, rel0.final.kinetic_ratio);
+  R.rest_converged = rel0.converged;
   if (!rel0.converged)
     Progress::warn("the sample did not reach equilibrium under its submerged weight in {} steps (unbalanced {:.2e})",
                    rel0.steps, rel0.final.unbalanced_force_ratio);

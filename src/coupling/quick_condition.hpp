@@ -158,6 +158,7 @@ struct QuickResult {
   double sample_length = 0, area = 0;  // dL (see SampleTop), m and m^2
   double grain_top = 0;                // m, top of the highest grain (the lattice slab ends above it)
   geometry::SurfaceProfile surface;    // the free surface of the packing at rest
+  bool rest_converged = false;         // the relaxation at i = 0 met its criteria
   double solid_above_sample = 0;       // fraction of the grains' volume above dL
   double porosity_lattice = 0, porosity_geometric = 0;  // of the sample [0, dL)
   double submerged_weight_sample = 0;  // N, (rho_s - rho_w) g x the grains' volume inside [0, dL)

@@ -1,6 +1,6 @@
 #pragma once
 // The mutation suite's schemes: test-only copies of shipped schemes, each with one planted defect
-// of the kind a reviewer would expect in a new scheme (tests/mutants/README.md lists what each
+// of the kind a reviewer would expect in a new scheme (tests/mutants/mutants.toml lists what each
 // should be caught by). Registered through the QS_EXTRA_SCHEMES hook under mut_* names in
 // quicksand_extra_scheme only; the shipped solver never sees them.
 #include <algorithm>
