@@ -8,7 +8,7 @@ SCHEMES ?= default
 # Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-sanitize try-scheme fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
+.PHONY: all deps build test test-sanitize try-scheme nightly fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
 
 all: build
 
@@ -108,6 +108,14 @@ ensemble: build
 # The critical gradient against the height of a homogeneous (FCC) column, 8 to 60 layers (~9 min).
 column-height: build
 	$(PY) validation/quick_column_height.py --bin $(BIN)
+
+# What a lab puts in cron: the full validation (history appended, mutation table), the report page
+# whose first screen says what moved since the last run, and exit 1 when the latest run failed a
+# case or regressed against the earlier runs on this machine (reports/qsreport/history.py rules).
+nightly: build
+	$(MAKE) --no-print-directory validate; s=$$?; \
+	  $(MAKE) --no-print-directory report || s=1; \
+	  $(PY) reports/history.py check --db $(HISTORY) || s=1; exit $$s
 
 report: measured
 	$(PY) reports/make_report.py --runs out --validation validation/out --out reports/out --history $(HISTORY)

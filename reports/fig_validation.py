@@ -9,6 +9,7 @@ and forces. Each part is skipped with a note when its input is missing.
         [--openfoam reference_cases/openfoam/poiseuille/profile.csv] [--yade reference_cases/yade]
 """
 import argparse
+import json
 import re
 import sys
 from pathlib import Path
@@ -59,6 +60,43 @@ def summary(validation_dir, out_dir):
         sec.figures.append((style.save(fig, Path(out_dir) / "validation_summary.png"),
                             "each case's error over its tolerance; red bars fail."))
     return sec, s
+
+
+# ---- scheme verdicts and the mutation table -------------------------------------------------
+
+def schemes(validation_dir, s):
+    """One row per solid boundary the scheme matrix ran (summary.json['schemes']), and the
+    mutation table (validation/out/mutants/mutation_table.json, make validate) when present."""
+    sec = Section("Scheme verdicts")
+    verdicts = (s or {}).get("schemes") or {}
+    if not verdicts:
+        sec.notes.append("no scheme verdicts in the summary (the matrix cases did not run)")
+    rows = []
+    for name, v in verdicts.items():
+        ok = v.get("verdict") == "pass"
+        orders = ", ".join(f"{k} {x:.2f}" if isinstance(x, (int, float)) else f"{k} -" for k, x in v.get("orders", {}).items())
+        rows.append([name, v.get("claimed_order"), ("pass" if ok else "FAIL", "pass" if ok else "fail"),
+                     f"{v.get('checks', 0) - len(v.get('failed', []))}/{v.get('checks', 0)}", orders,
+                     "; ".join(v.get("failed", [])) or "-", "; ".join(v.get("flags", [])) or "-"])
+        if not ok:
+            sec.flags.append(f"scheme {name} fails: {', '.join(v.get('failed', []))}")
+    if rows:
+        sec.intro = ("Every solid boundary through the scheme matrix (validation/scheme_* cases) at its card's tau, "
+                     "gated by the order it claims.")
+        sec.tables.append(("Verdicts", ["scheme", "claimed order", "verdict", "checks passed", "observed orders",
+                                        "failed", "flags"], rows))
+    mt = Path(validation_dir) / "mutants" / "mutation_table.json"
+    if mt.exists():
+        m = json.loads(mt.read_text())
+        mrows = [[r["mutant"], r["what"], ("caught" if r["caught"] else "MISSED", "pass" if r["caught"] else "fail"),
+                  ", ".join(r["caught_by"]) or "-", "passes" if r["control_passes"] else "FAILS"] for r in m]
+        for r in m:
+            if not r["caught"]:
+                sec.flags.append(f"planted defect {r['mutant']} not caught")
+        sec.tables.append(("Planted defects (tests/mutants)", ["mutant", "defect", "result", "caught by", "control"], mrows))
+    else:
+        sec.notes.append(f"no mutation table at {mt} (make validate writes it)")
+    return sec
 
 
 # ---- convergence --------------------------------------------------------------------------
@@ -360,7 +398,7 @@ def yade(yade_dir, runs, out_dir):
 def draw_all(validation_dir, runs_dir, out_dir, zh_path, openfoam, yade_dir):
     runs = load.find_runs(runs_dir) if runs_dir else []
     s_sec, s = summary(validation_dir, out_dir)
-    return [s_sec, convergence(validation_dir, out_dir), profiles(validation_dir, runs_dir, openfoam, out_dir),
+    return [s_sec, schemes(validation_dir, s), convergence(validation_dir, out_dir), profiles(validation_dir, runs_dir, openfoam, out_dir),
             drag(s, validation_dir, runs, zh_path, out_dir), yade(yade_dir, runs, out_dir)]
 
 

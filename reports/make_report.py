@@ -20,6 +20,7 @@ import fig_history
 import fig_stress
 import fig_tradeoff
 import fig_validation
+from qsreport import history as qhistory
 from qsreport import html, load
 
 SCALAR = (int, float, str, bool)
@@ -79,6 +80,28 @@ def run_section(run_dir, result, out_dir):
     return sec
 
 
+def since_last(db):
+    """The first screen of a nightly page: what moved between the last two runs on this machine,
+    and the regressions of the latest one (qsreport.history's rules)."""
+    sec = html.Section("Since the last run")
+    try:
+        rows = qhistory.read(db)
+    except qhistory.HistoryError as e:
+        sec.notes.append(str(e))
+        return sec
+    ch = qhistory.changes_since_last(rows)
+    if ch is None:
+        sec.notes.append("fewer than two runs on this machine in the history: nothing to compare")
+        return sec
+    sec.intro = f"commits {ch['from']}..{ch['to']} on {ch['machine']}: {len(ch['lines'])} change(s)."
+    sec.tables.append(("What moved", ["case / metric", "change", "detail"],
+                       [[l["case"], l["what"], l["detail"]] for l in ch["lines"]] or [["-", "nothing moved", ""]]))
+    for f in qhistory.regressions(rows):
+        if f["latest"]:
+            sec.flags.append(f"regression ({f['rule']}): {f['case']}/{f['metric']}: {f['detail']}")
+    return sec
+
+
 def build(runs, validation, out, history=None, zick_homsy=None, openfoam=None, yade=None):
     """Writes out/index.html and the PNGs; returns (path of index.html, sections)."""
     out = Path(out)
@@ -94,7 +117,8 @@ def build(runs, validation, out, history=None, zick_homsy=None, openfoam=None, y
                                openfoam, yade)
     if isinstance(val_sec.children, html.Section):
         val_sec.children = [val_sec.children]
-    sections = [runs_sec, val_sec, guarded("trade-off", fig_tradeoff.draw, validation, out),
+    sections = [since_last(history)] if history else []
+    sections += [runs_sec, val_sec, guarded("trade-off", fig_tradeoff.draw, validation, out),
                 guarded("ensemble", fig_ensemble.draw, validation, out)]
     # variant ensembles (quick_ensemble.py --tag T: another box, count or resolution)
     for csv_path in sorted(Path(validation).glob("quick_ensemble_*.csv")):

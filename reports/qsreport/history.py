@@ -115,3 +115,53 @@ def regressions(rows):
                                   f"the median {med:.4g} s of the last {len(earlier)} run(s) on {machine} "
                                   f"(limit +{TIME_GROWTH:.0%})"})
     return sorted(flags, key=lambda f: (not f["latest"], f["date"], f["case"]), reverse=False)
+
+
+MOVED_ERROR = 0.05   # of the tolerance: a change in |error| worth a line on the first screen
+MOVED_TIME = 0.20    # relative change in wall time worth a line
+
+
+def changes_since_last(rows):
+    """What moved between the last two runs on the machine of the latest run: (machine,
+    previous commit, latest commit, lines), a line per case and metric whose |error| moved by
+    more than MOVED_ERROR of its tolerance, whose wall time moved by more than MOVED_TIME, that
+    changed pass/fail, or that is new or gone. None with fewer than two runs there."""
+    if not rows:
+        return None
+    machine = rows[-1]["machine"]
+    mine = [r for r in rows if r["machine"] == machine]
+    commits = []
+    for r in mine:  # in date order
+        if not commits or commits[-1] != r["commit_id"]:
+            if r["commit_id"] in commits:
+                commits.remove(r["commit_id"])
+            commits.append(r["commit_id"])
+    if len(commits) < 2:
+        return None
+    prev_c, last_c = commits[-2], commits[-1]
+    prev = {(r["case_name"], r["metric"]): r for r in mine if r["commit_id"] == prev_c}
+    last = {(r["case_name"], r["metric"]): r for r in mine if r["commit_id"] == last_c}
+    lines = []
+    for k in sorted(set(prev) | set(last)):
+        a, b = prev.get(k), last.get(k)
+        name = f"{k[0]} / {k[1]}"
+        if a is None:
+            lines.append({"case": name, "what": "new", "detail": f"error {b['error']}, pass {bool(b['pass'])}"})
+            continue
+        if b is None:
+            lines.append({"case": name, "what": "gone", "detail": f"was error {a['error']}"})
+            continue
+        if a["pass"] != b["pass"]:
+            lines.append({"case": name, "what": "now passes" if b["pass"] else "now FAILS",
+                          "detail": f"error {a['error']} -> {b['error']} (tolerance {b['tolerance']})"})
+        elif a["error"] is not None and b["error"] is not None and b["tolerance"]:
+            d = abs(b["error"]) - abs(a["error"])
+            if abs(d) > MOVED_ERROR * abs(b["tolerance"]):
+                lines.append({"case": name, "what": "error " + ("up" if d > 0 else "down"),
+                              "detail": f"|error| {abs(a['error']):.4g} -> {abs(b['error']):.4g} "
+                                        f"({d / abs(b['tolerance']):+.2f} of the tolerance {b['tolerance']:.3g})"})
+        ta, tb = a["wall_time_s"], b["wall_time_s"]
+        if ta and tb and abs(tb / ta - 1) > MOVED_TIME:
+            lines.append({"case": name, "what": "time " + ("up" if tb > ta else "down"),
+                          "detail": f"{ta:.3g} s -> {tb:.3g} s ({tb / ta - 1:+.0%})"})
+    return {"machine": machine, "from": prev_c, "to": last_c, "lines": lines}
