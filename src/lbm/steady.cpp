@@ -206,6 +206,9 @@ SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window
     out.fraction = std::isfinite(out.measure) ? log_fraction(first, out.measure, out.target) : 0.0;
   }
   out.fraction = std::clamp(std::max(out.fraction, by_steps), 0.0, 1.0);
+  // Not met yet means one more window at least (the extrapolated rule also waits for its decay
+  // ratios to agree while the distance is already below the target): 1 is for the end alone.
+  out.fraction = std::min(out.fraction, double(done) / double(done + window));
   if (std::isfinite(out.steps_left)) out.steps_left = std::min(out.steps_left, double(o.max_steps - done));
   return out;
 }

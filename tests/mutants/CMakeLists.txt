@@ -53,5 +53,5 @@ endforeach()
 
 add_test(NAME mutation_suite
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mutants.py --bin-dir $<TARGET_FILE_DIR:quicksand>
-          --extra $<TARGET_FILE:quicksand_extra_scheme> --out ${CMAKE_CURRENT_BINARY_DIR}/out)
+          --extra $<TARGET_FILE:quicksand_extra_scheme> --out ${CMAKE_CURRENT_BINARY_DIR}/out --shipped-control-elsewhere)
 qs_test_timeout(mutation_suite 900)

@@ -49,6 +49,9 @@ def main():
     ap.add_argument("--extra", required=True, help="quicksand_extra_scheme (the scheme mutants)")
     ap.add_argument("--table", action="store_true")
     ap.add_argument("--only", help="mutants whose name matches this regex")
+    ap.add_argument("--shipped-control-elsewhere", action="store_true",
+                    help="skip the controls that run the shipped quicksand (make test: validate-quick runs those "
+                         "cases on it anyway)")
     ap.add_argument("--out", default=str(ROOT / "validation" / "out" / "mutants"))
     a = ap.parse_args()
     out = Path(a.out)
@@ -66,7 +69,10 @@ def main():
             binary, args, control = bindir / f"quicksand_mut_{m['name']}", [], (bindir / "quicksand", [])
         print(f"[{m['name']}] {m['what']}", flush=True)
         rc, failed, wall, tail = harness(binary, args, cases, out / m["name"])
-        crc, cfailed, cwall, ctail = harness(control[0], control[1], cases, out / (m["name"] + "-control"))
+        if a.shipped_control_elsewhere and m["kind"] == "source":
+            crc, cfailed, cwall, ctail = 0, [], 0.0, "(control: validate-quick's run of these cases)"
+        else:
+            crc, cfailed, cwall, ctail = harness(control[0], control[1], cases, out / (m["name"] + "-control"))
         caught = rc == 1 and failed
         clean = crc == 0 and not cfailed
         print(f"  mutant: exit {rc}, {len(failed)} failing rows ({wall:.0f} s); control: exit {crc} ({cwall:.0f} s)",

@@ -96,6 +96,23 @@ def main():
     if mine and half:
         e = max(abs(mine[k] - half[k]) / abs(half[k]) for k in mine if k in half)
         check(e <= 1e-12, f"its channel errors equal halfway_bounce_back's to {e:.2e} (bound 1e-12)")
+    # 4. A scheme added as a user would (tests/schemes/yli.hpp, one file) through the scheme
+    # matrix by name: its rows and its verdict in summary.json, run at its card's tau. The pipe
+    # alone here (the cheapest matrix case); make try-scheme runs the whole matrix.
+    out = os.path.join(tmp, "validation-yli")
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "validation", "run.py"), "--mode", "quick", "--bin", extra,
+                        "--schemes", "yli", "--case", "^scheme_pipe$", "--out", out],
+                       capture_output=True, text=True, timeout=240 * TIME_SCALE)
+    summ = {}
+    if os.path.exists(os.path.join(out, "summary.json")):
+        with open(os.path.join(out, "summary.json")) as f:
+            summ = json.load(f)
+    v = summ.get("schemes", {}).get("yli", {})
+    rows = [r for r in summ.get("cases", []) if r.get("scheme") == "yli"]
+    check(p.returncode == 0 and v.get("verdict") == "pass" and v.get("claimed_order") == 2 and len(rows) == 2,
+          f"--schemes yli: verdict {v.get('verdict')} (claims {v.get('claimed_order')}), {len(rows)} rows, "
+          f"observed order {v.get('orders', {}).get('scheme_pipe')} (exit {p.returncode})")
+    check("yli" in p.stdout and "verdict" in p.stdout, "the console prints the scheme verdicts")
     return 1 if failures else 0
 
 
