@@ -254,13 +254,14 @@ def _pearson(a, b):
     sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
     saa = sum((x - ma) ** 2 for x in a)
     sbb = sum((y - mb) ** 2 for y in b)
-    return sab / math.sqrt(saa * sbb)
+    return sab / math.sqrt(saa * sbb) if saa > 0 and sbb > 0 else 0.0  # a constant carries no correlation
 
 
 def pfv_cross_check(result, run_dir, args):
     """quicksand LBM on YADE's seed-1 packing vs YADE PeriodicFlowEngine (reference_cases/yade/pfv_flow):
       force balance: sum F_z/(dp A) = 1 for quicksand (result.force_balance_error) and PFV (stored);
-      bulk per-grain F_z correlation (PFV's bulk ids: centre > d_max from either boundary) >= r_min;
+      bulk per-grain F_z beyond the volume law (PFV's bulk ids: centre > d_max from either boundary):
+        the residuals F - cV of the two correlate beyond chance (3 sigma of a null correlation);
       permeability ratio k_PFV/k_quicksand over the same sample length (PFV's L) against PFV's
       documented over-prediction on random packings: a consistency band, not an accuracy gate."""
     d = _path(args.get("dir", "reference_cases/yade/pfv_flow"))
@@ -276,11 +277,21 @@ def pfv_cross_check(result, run_dir, args):
     bulk = ps["bulk_ids"]
     a = [float(qs[i]["fz"]) for i in bulk]
     b = [float(pf[i]["fz"]) for i in bulk]
-    r = _pearson(a, b)
-    rmin = float(args.get("r_min", 0.8))
-    checks.append({"check": f"bulk per-grain F_z correlation quicksand vs PFV ({len(bulk)} grains)", "value": r,
-                   "reference": 1.0, "error": 1.0 - r, "tolerance": 1.0 - rmin,
-                   "why": args.get("r_why", "pass when r >= r_min")})
+    v = [float(pf[i]["d"]) ** 3 for i in bulk]
+    # A force proportional to grain volume (the trivial model) already correlates with PFV as well
+    # as any solver: the plain r says nothing. What the pores add is the deviation from the volume
+    # law, F - c V (c by least squares): the two solvers must agree on it, beyond chance. Under
+    # no shared information the correlation of the residuals is ~N(0, 1/sqrt(n - 2)): the bound is
+    # 3 of those sigmas.
+    def beyond_volume(f):
+        c = sum(x * y for x, y in zip(f, v)) / sum(y * y for y in v)
+        return [x - c * y for x, y in zip(f, v)]
+    r_partial = _pearson(beyond_volume(a), beyond_volume(b))
+    r_min = 3.0 / math.sqrt(len(bulk) - 2)
+    checks.append({"check": f"bulk per-grain F_z beyond the volume law, quicksand vs PFV ({len(bulk)} grains)",
+                   "value": r_partial, "reference": 1.0, "error": 1.0 - r_partial, "tolerance": 1.0 - r_min,
+                   "why": f"the residuals F - cV must correlate beyond chance: r > 3/sqrt(n - 2) = {r_min:.3f} "
+                          "(plain r: see the notes; the volume law alone matches it)"})
     lx, ly, lz = (float(v) for v in args["box"])
     k_qs = result["permeability"] * ps["sample_length"] / lz   # empty fluid layers carry no pressure drop
     ratio = ps["permeability"] / k_qs
@@ -288,7 +299,9 @@ def pfv_cross_check(result, run_dir, args):
                        float(args["ratio_tolerance"]), args.get("ratio_why", "")))
     notes = [f"k_quicksand over PFV's length {k_qs:.4g} m^2 (column {result['permeability']:.4g}), k_PFV {ps['permeability']:.4g}, "
              f"CK over PFV's porosity {ps['permeability_carman_kozeny_180']:.4g}: k_qs/CK = {k_qs / ps['permeability_carman_kozeny_180']:.4f}",
-             f"quicksand converged {result.get('converged')}, mach {result.get('mach')}, reynolds {result.get('reynolds')}"]
+             f"quicksand converged {result.get('converged')}, mach {result.get('mach')}, reynolds {result.get('reynolds')}",
+             f"plain bulk correlations with PFV: quicksand r = {_pearson(a, b):.4f}, the volume law r = {_pearson(v, b):.4f} "
+             f"(the baseline; quicksand vs volume r = {_pearson(a, v):.4f})"]
     return _gate(run_dir, "pfv_cross_check", checks, notes)
 
 
