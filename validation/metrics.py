@@ -345,8 +345,11 @@ def quick_condition_checks(result, run_dir, args):
     rows = _rows(rd / "stress.csv")
     forces = _rows(rd / "forces.csv")
     ic = result["critical_gradient_analytic_geometric"]
-    checks = [_chk("critical_gradient_force_balance vs analytic (geometric n)", result["critical_gradient_force_balance"], ic,
-                   float(args.get("tol_balance", 0.01)), "LBM momentum balance: seepage force total = i gamma_w dL A")]
+    # Not an estimate of i_c: where the total seepage force equals the sample's submerged weight,
+    # equal to the classical value by construction up to the LBM's momentum balance.
+    checks = [_chk("steady-state force balance: i where sum F_z = submerged weight, vs analytic (geometric n)",
+                   result["critical_gradient_force_balance"], ic, float(args.get("tol_balance", 0.01)),
+                   "the LBM's momentum balance (reference_flow.force_balance_error); 1 % is the issue-4 bound")]
     rest = [r for r in rows if float(r["i"]) == 0.0]
     w0 = float(rest[0]["weight_above"])
     for r in rest:

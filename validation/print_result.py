@@ -28,6 +28,7 @@ def lines_quick(r):
         ("critical gradient i_c (slice-line intersection)", fmt(r.get("critical_gradient"))),
         ("  spread over slices", fmt(r.get("critical_gradient_spread"))),
         ("  from zero crossings", fmt(r.get("critical_gradient_zero_crossing"))),
+        ("  bottom slice (Terzaghi)", fmt(r.get("critical_gradient_terzaghi"))),
         ("  from grain motion", fmt(r.get("critical_gradient_motion"))),
         ("analytic (G_s - 1)(1 - n), lattice porosity", fmt(r.get("critical_gradient_analytic"))),
         ("analytic, geometric porosity", fmt(r.get("critical_gradient_analytic_geometric"))),

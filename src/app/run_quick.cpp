@@ -239,22 +239,38 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   if (sc.output.ramp_series) write_ramp_series(out, R, progress);
   io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
   j["resumed"] = opt.resume;
-  // Every stage that must reach its equilibrium did, and the ramp reached onset: a result with
-  // converged = false is not a measurement (validation fails such a case whatever its numbers).
-  bool ramp_relaxed = true;
-  for (const auto& p : R.ramp)
-    if (!p.moving) ramp_relaxed = ramp_relaxed && p.converged;
+  // Every stage whose output feeds a result reached its equilibrium, and the ramp reached onset: a
+  // result with converged = false is not a measurement (validation fails such a case whatever its
+  // numbers). Ramp points that neither settled nor moved (creep just before onset: a random
+  // column's surface grains) feed no fit, so they are listed and warned about, not disqualifying;
+  // the slice fits need kMinFittedPoints settled points (a line and one point to check it).
+  constexpr int kMinFittedPoints = 3;
+  int fitted = 0;
+  io::Json unsettled = io::Json::array();
+  for (const auto& p : R.ramp) {
+    if (p.fitted) ++fitted;
+    if (!p.moving && !p.converged) unsettled.push_back(p.i);
+  }
+  if (!unsettled.empty())
+    progress.line("  {} ramp gradient(s) before onset neither settled nor moved in relax.max_steps (creep before "
+                  "onset): left out of the slice fits, listed in result.json convergence.unsettled_before_onset",
+                  unsettled.size());
   const bool onset = std::isfinite(R.i_c_motion);
-  j["converged"] = deposition_converged.value_or(true) && R.rest_converged && R.reference.converged && ramp_relaxed && onset;
+  j["converged"] = deposition_converged.value_or(true) && R.rest_converged && R.reference.converged &&
+                   fitted >= kMinFittedPoints && onset;
   j["convergence"] = {{"deposition", deposition_converged ? io::Json(*deposition_converged) : io::Json(nullptr)},
                       {"rest", R.rest_converged},
                       {"reference_flow", R.reference.converged},
-                      {"ramp_before_onset", ramp_relaxed},
-                      {"onset_reached", onset}};
+                      {"ramp_fitted_points", fitted >= kMinFittedPoints},
+                      {"onset_reached", onset},
+                      {"fitted_points", fitted},
+                      {"unsettled_before_onset", unsettled}};
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
   j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;
   j["critical_gradient_zero_crossing_spread"] = R.i_c_zero_crossing_spread;
+  // the bottom slice's zero crossing: the whole sample's effective stress vanishes (Terzaghi)
+  j["critical_gradient_terzaghi"] = finite_or_null(R.i_c_terzaghi);
   // null: the ramp never reached motion (a warning says which key to raise)
   j["critical_gradient_motion"] = finite_or_null(R.i_c_motion);
   j["critical_gradient_motion_bracket"] =

@@ -424,6 +424,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
       f.intercept = my - f.slope * mx;
       f.zero_crossing = f.slope != 0 ? -f.intercept / f.slope : 0;
     }
+    if (s == 0 && x.size() >= 2) R.i_c_terzaghi = f.zero_crossing;
     if (x.size() >= 2 && f.used) {
       A.push_back(f.intercept);
       B.push_back(f.slope);

@@ -4,6 +4,7 @@
 // gradients), then the DEM under submerged weight plus the scaled forces at each gradient of the
 // ramp, the slice stresses, and the critical gradient from three detectors.
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -175,6 +176,9 @@ struct QuickResult {
   double sigma_bottom_0 = 0;  // Pa, bottom slice at i = 0 (normalization)
   std::vector<SliceFit> fits;
   double i_c_intersection = 0, i_c_intersection_spread = 0, i_c_zero_crossing = 0, i_c_zero_crossing_spread = 0;
+  // Terzaghi's condition for the whole sample: the bottom slice's effective stress reaches zero
+  // (its fitted line's zero crossing); NaN when the bottom slice has fewer than two fitted points.
+  double i_c_terzaghi = std::numeric_limits<double>::quiet_NaN();
   // NaN when the ramp never moved the bulk (or any grain) up to i_max: there is no onset to report.
   double i_c_motion = NAN, i_c_motion_bracket_lo = NAN, i_c_motion_bracket_hi = NAN;
   double i_first_grain_motion = NAN;  // first ramp gradient at which any grain moved (surface grains)
