@@ -125,21 +125,6 @@ def parse_cards(text):
     return out
 
 
-def parse_schemes(text):
-    """`quicksand schemes` -> {kind: {name: order text}} (the first line of each entry)."""
-    out = {}
-    for line in text.splitlines():
-        m = re.match(r"^(\w+)\s+(\w+)\s+order\s+(.*)$", line)
-        if m:
-            out.setdefault(m.group(1), {})[m.group(2)] = m.group(3).strip()
-    return out
-
-
-def first_number(text):
-    m = re.search(r"[-+]?\d+(\.\d+)?", text or "")
-    return float(m.group(0)) if m else None
-
-
 def log(msg):
     print(msg, flush=True)
 

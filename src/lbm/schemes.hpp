@@ -68,13 +68,16 @@ inline std::vector<std::string> names(const std::vector<SchemeInfo>& v) {
   for (const auto& i : v) out.emplace_back(i.name);
   return out;
 }
-inline std::vector<SchemeInfo> all_schemes() {
-  auto a = infos(Collisions{});
-  auto b = infos(SolidBoundaries{});
-  auto c = infos(PressureBoundaries{});
+// The cards of three lists, collisions first, then solid and pressure boundaries.
+template <class C, class S, class P>
+std::vector<SchemeInfo> infos_of() {
+  auto a = infos(C{});
+  auto b = infos(S{});
+  auto c = infos(P{});
   a.insert(a.end(), b.begin(), b.end());
   a.insert(a.end(), c.begin(), c.end());
   return a;
 }
+inline std::vector<SchemeInfo> all_schemes() { return infos_of<Collisions, SolidBoundaries, PressureBoundaries>(); }
 
 }  // namespace qs::lbm

@@ -586,14 +586,8 @@ const SchemeInfo& scheme_info(std::string_view kind, std::string_view name) {
 }
 
 bool is_extra_scheme(std::string_view kind, std::string_view name) {
-  static const std::vector<SchemeInfo> extra = [] {
-    auto a = infos(ExtraSchemes::collisions{});
-    auto b = infos(ExtraSchemes::solid_boundaries{});
-    auto c = infos(ExtraSchemes::pressure_boundaries{});
-    a.insert(a.end(), b.begin(), b.end());
-    a.insert(a.end(), c.begin(), c.end());
-    return a;
-  }();
+  static const std::vector<SchemeInfo> extra =
+      infos_of<ExtraSchemes::collisions, ExtraSchemes::solid_boundaries, ExtraSchemes::pressure_boundaries>();
   for (const auto& i : extra)
     if (i.kind == kind && i.name == name) return true;
   return false;

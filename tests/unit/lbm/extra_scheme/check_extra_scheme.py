@@ -14,7 +14,7 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(HERE))))
 sys.path.insert(0, os.path.join(ROOT, "validation"))
-import run as validation  # noqa: E402  (its parse_schemes is what the matrix enumerates from)
+import run as validation  # noqa: E402  (its parse_cards is what the matrix enumerates from)
 
 TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
@@ -29,8 +29,8 @@ def check(ok, text):
 
 
 def schemes(binary):
-    p = subprocess.run([binary, "schemes"], capture_output=True, text=True, timeout=60 * TIME_SCALE)
-    return p.returncode, validation.parse_schemes(p.stdout)
+    p = subprocess.run([binary, "schemes", "--json"], capture_output=True, text=True, timeout=60 * TIME_SCALE)
+    return p.returncode, validation.parse_cards(p.stdout) if p.returncode == 0 else {}
 
 
 def run(binary, scene, sets, out):
