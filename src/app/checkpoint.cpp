@@ -12,7 +12,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '1'};
+constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '2'};  // 002: deposition_converged
 
 // Raw native-endian values: a checkpoint is resumed by the same build on the same machine.
 struct Out {
@@ -109,6 +109,7 @@ void write_checkpoint(const std::filesystem::path& out_dir, const QuickCheckpoin
     o.vec(c.z);
     o.vec(c.d);
     o.pod(c.deposition_wall_s);
+    o.pod(c.deposition_converged);
     o.pod(c.reference.has_value());
     if (c.reference) {
       const auto& r = *c.reference;
@@ -149,6 +150,7 @@ QuickCheckpoint read_checkpoint(const std::filesystem::path& out_dir) {
   c.z = in.vec<double>();
   c.d = in.vec<double>();
   c.deposition_wall_s = in.pod<double>();
+  c.deposition_converged = in.pod<std::int8_t>();
   if (in.pod<bool>()) {
     lbm::SteadyCheckpoint r;
     r.populations = in.vec<double>();

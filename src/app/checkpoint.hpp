@@ -5,6 +5,7 @@
 // where it stopped, so that the result is the same bits as a run straight through (the later
 // stages, a few warm-started solves and the DEM ramp, run again). Written every kEverySeconds
 // during the solve, and when SIGINT/SIGTERM ends it; removed when the run completes.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@ struct QuickCheckpoint {
   std::string scene_digest;  // the scene as read, overrides included: a resume must match it
   std::vector<double> x, y, z, d;  // grains at rest after the deposition, wrapped
   double deposition_wall_s = 0;
+  std::int8_t deposition_converged = -1;  // 1, 0, or -1 for grains from a file (nothing deposited)
   std::optional<lbm::SteadyCheckpoint> reference;  // the reference solve, when started
 };
 

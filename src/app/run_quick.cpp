@@ -78,7 +78,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   reader.finish();
   Progress progress(opt.quiet);
   std::vector<coupling::Stage> pre;
-  // null: not known (grains from a file, or a resumed run whose deposition ran before)
+  // null: nothing was deposited (grains from a file); a resumed run reads it from the checkpoint
   std::optional<bool> deposition_converged;
 
   // ---- the packing
@@ -111,6 +111,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   claim.overwrite = opt.overwrite || opt.resume;
   OutputDir out = claim_output(reader, claim);
   if (opt.resume) {
+    if (ck.deposition_converged >= 0) deposition_converged = ck.deposition_converged == 1;
     for (std::size_t k = 0; k < ck.d.size(); ++k) grains.add(Vec3(ck.x[k], ck.y[k], ck.z[k]), ck.d[k], sc.grains.density);
     progress.line("quick condition '{}': resumed from {} ({} grains{})", sc.name, checkpoint_path(opt.out_dir).string(),
                   ck.d.size(), ck.reference ? fmt::format(", the reference solve at step {}", ck.reference->done) : "");
@@ -138,8 +139,9 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
                   sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
     const auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress);
-    deposition_converged = true;
-    for (const auto& s : dep.stages) deposition_converged = deposition_converged && s.relax.converged;
+    bool settled = true;
+    for (const auto& s : dep.stages) settled = settled && s.relax.converged;
+    deposition_converged = settled;
     const auto pos = dep.sim.wrapped_positions();
     for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
   }
@@ -152,6 +154,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
       ck.d.push_back(grains.d[k]);
     }
     ck.deposition_wall_s = sw.seconds();
+    ck.deposition_converged = deposition_converged ? std::int8_t(*deposition_converged) : std::int8_t(-1);
     write_checkpoint(opt.out_dir, ck);
   }
   pre.push_back({"deposition", ck.deposition_wall_s, peak_memory_mib()});
