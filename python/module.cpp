@@ -155,23 +155,9 @@ py::tuple run(const py::object& scene, const std::vector<std::string>& sets, con
 }
 
 py::list schemes() {
+  // The same card as `quicksand schemes --json` (app::scheme_card): one definition of its fields.
   py::list l;
-  auto s = [](std::string_view v) { return py::str(std::string(v)); };
-  for (const auto& i : qs::app::all_schemes()) {
-    py::dict d;
-    d["kind"] = s(i.kind);
-    d["name"] = s(i.name);
-    d["order"] = s(i.order);
-    d["summary"] = s(i.summary);
-    d["reference"] = s(i.reference);
-    d["caveats"] = s(i.caveats);
-    d["claimed_order"] = i.claimed_order;
-    d["needs_wall_distance"] = i.needs_wall_distance;
-    d["needs_second_node"] = i.needs_second_node;
-    d["tau_free_steady"] = i.tau_free_steady;
-    d["validation_tau"] = i.validation_tau;
-    l.append(std::move(d));
-  }
+  for (const auto& i : qs::app::all_schemes()) l.append(to_python(qs::app::scheme_card(i)));
   return l;
 }
 

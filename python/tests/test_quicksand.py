@@ -242,13 +242,15 @@ def test_bad_value_raises_input_error():
 
 
 def test_schemes_match_cli():
-    out = subprocess.run([str(CLI), "schemes"], check=True, capture_output=True, text=True).stdout
-    # Every scheme's first line: "kind  name  order N".
-    cli = {tuple(line.split()[:2]) for line in out.splitlines() if " order " in line and not line.startswith(" ")}
+    # The module's cards are the command line's `schemes --json`, traits included.
+    out = subprocess.run([str(CLI), "schemes", "--json"], check=True, capture_output=True, text=True).stdout
+    cli = json.loads(out)
     mod = quicksand.schemes()
-    assert {(s["kind"], s["name"]) for s in mod} >= cli and cli
+    assert mod == cli and cli
     for s in mod:
-        assert set(s) == {"kind", "name", "order", "summary", "reference", "caveats"}
+        assert {"kind", "name", "order", "summary", "reference", "caveats", "claimed_order",
+                "needs_wall_distance", "tau_free_steady", "validation_tau"} <= set(s)
+        assert s["claimed_order"] > 0
     assert {"bgk", "trt", "halfway_bounce_back", "bouzidi", "zou_he"} <= {s["name"] for s in mod}
 
 
