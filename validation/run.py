@@ -337,6 +337,32 @@ def metric_name(case):
     return m.get("name", m.get("key", m.get("function", "?")))
 
 
+def run_sweep(case, solver, mode, overrides, key, values, dir_of, what, timeout, scheme, conv_rows):
+    """Runs the case once per value of `key`, into dir_of(value); one convergence row per point.
+    Returns (points [(value, one_run result)], least-squares order, finest-pair order, finest point
+    with the sweep's total wall time, every point valid)."""
+    pts = []
+    for v in values:
+        o2 = dict(overrides)
+        o2[key] = v
+        log(f"    run {what} {key}={v}")
+        r = one_run(case, solver, mode, o2, dir_of(v), timeout)
+        log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
+        pts.append((v, r))
+        conv_rows.append([case.name, scheme, v, r["value"], r["reference"], r["error"]])
+    errs = [r["error"] if r["error"] is not None else float("nan") for _, r in pts]
+    p = observed_order([v for v, _ in pts], errs)
+    # The least-squares slope hides a plateau or a sign change; the finest pair shows it.
+    p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
+    finest = dict(pts[-1][1])
+    finest["wall"] = sum(r["wall"] for _, r in pts)
+    return pts, p, p2, finest, all(r["valid"] for _, r in pts)
+
+
+def add_note(r, text):
+    r["note"] = (r["note"] + "; " if r["note"] else "") + text
+
+
 def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_rows, order_rows):
     """Returns summary rows for a metric case (plain, or a sweep over one --set key)."""
     timeout = mc.get("timeout_s", case.cfg.get("timeout_s", 900))
@@ -367,22 +393,11 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
         o["lattice.solid_boundary"] = s
         o.update(sc.get("set", {}))
         values = sc.get("values", sweep["values"])
-        key = sweep["key"]
-        pts = []
-        for v in values:
-            o2 = dict(o)
-            o2[key] = v
-            is_main = (s == own and v == values[-1])
-            d = out / case.name if is_main else out / case.name / "sweep" / f"{s}-{v}"
-            log(f"    run {case.name} ({mode}) {s} {key}={v}")
-            r = one_run(case, solver, mode, o2, d, timeout)
-            log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
-            pts.append((v, r))
-            conv_rows.append([case.name, s, v, r["value"], r["reference"], r["error"]])
-        errs = [r["error"] if r["error"] is not None else float("nan") for _, r in pts]
-        p = observed_order([v for v, _ in pts], errs)
-        # The least-squares slope hides a plateau or a sign change; the finest pair shows it.
-        p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
+        # the own scheme's finest point in the case's folder, every other point under sweep/
+        dir_of = (lambda v, s=s, last=values[-1]: out / case.name if s == own and v == last
+                  else out / case.name / "sweep" / f"{s}-{v}")
+        pts, p, p2, finest, valid = run_sweep(case, solver, mode, o, sweep["key"], values, dir_of,
+                                              f"{case.name} ({mode}) {s}", timeout, s, conv_rows)
         card = registry.get("solid_boundary", {}).get(s, {})
         claim_text = card.get("order", "")
         claimed = sc.get("claimed_order", mc.get("claimed_order", card.get("claimed_order")))
@@ -394,14 +409,11 @@ def run_metric_case(case, solver, mode, mc, out, schemes_opt, registry, conv_row
         tol = sc.get("tolerance", mc.get("tolerance"))
         why = sc.get("why", mc.get("why", ""))
         label = case.name if s == own else f"{case.name}@{s}"
-        finest = dict(pts[-1][1])
-        finest["wall"] = sum(r["wall"] for _, r in pts)
         rows.append(row(label, metric_name(case), finest, tol, why))
         og = sc.get("order", mc.get("order"))
         if og:  # a gate on the observed order itself
             rr = {"value": p, "reference": og["expected"], "source": og.get("source", claim_text), "wall": 0.0,
-                  "error": (p - og["expected"]) if p is not None else None, "note": "",
-                  "valid": all(r["valid"] for _, r in pts)}
+                  "error": (p - og["expected"]) if p is not None else None, "note": "", "valid": valid}
             rows.append(row(label + ".order", "observed_order", rr, og["tolerance"], og["why"]))
     return rows
 
@@ -426,44 +438,20 @@ def run_matrix_case(case, solver, mode, mc, out, names, registry, conv_rows, ord
         o["lattice.solid_boundary"] = s
         o["lattice.tau"] = card["validation_tau"]
         label = f"{case.name}@{s}"
+        what = f"{label} ({mode}, tau {card['validation_tau']:g})"
         if not sweep:
-            log(f"    run {label} ({mode}, tau {card['validation_tau']:g})")
+            log(f"    run {what}")
             r = one_run(case, solver, mode, o, out / case.name / s, timeout)
             log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
-            if gate is None:
-                r["note"] = (r["note"] + "; " if r["note"] else "") + f"no bound for claimed order {claimed:g}: reported only"
-                rows.append(dict(row(label, metric_name(case), r, None, "", passed=r["valid"]), scheme=s, gated=False))
-            else:
-                rows.append(dict(row(label, metric_name(case), r, gate["tolerance"], gate["why"]), scheme=s, gated=True))
+            rows.append(magnitude_row(case, label, r, gate, claimed, s))
             continue
-        key = sweep["key"]
-        pts = []
-        for v in sweep["values"]:
-            o2 = dict(o)
-            o2[key] = v
-            log(f"    run {label} ({mode}, tau {card['validation_tau']:g}) {key}={v}")
-            r = one_run(case, solver, mode, o2, out / case.name / f"{s}-{v}", timeout)
-            log(f"      -> {fmt(r['value'])} vs {fmt(r['reference'])}, error {fmt(r['error'])}, {r['wall']:.1f} s {r['note']}")
-            pts.append((v, r))
-            conv_rows.append([case.name, s, v, r["value"], r["reference"], r["error"]])
-        errs = [r["error"] if r["error"] is not None else float("nan") for _, r in pts]
-        p = observed_order([v for v, _ in pts], errs)
-        p2 = observed_order([v for v, _ in pts][-2:], errs[-2:])
+        _, p, p2, finest, valid = run_sweep(case, solver, mode, o, sweep["key"], sweep["values"],
+                                            lambda v, s=s: out / case.name / f"{s}-{v}", what, timeout, s, conv_rows)
         order_rows.append([s, case.name, p, claimed, card.get("order", ""), p2])
         log(f"      observed order {fmt(p)}, finest pair {fmt(p2)} ({s}; claimed {fmt(claimed)})")
-        finest = dict(pts[-1][1])
-        finest["wall"] = sum(r["wall"] for _, r in pts)
-        valid = all(r["valid"] for _, r in pts)
+        rows.append(magnitude_row(case, label, finest, gate, claimed, s))
         if gate is None:
-            finest["note"] = (finest["note"] + "; " if finest["note"] else "") + f"no bound for claimed order {claimed:g}: reported only"
-            rows.append(dict(row(label, metric_name(case), finest, None, "", passed=finest["valid"]), scheme=s, gated=False))
             continue
-        if "tolerance" in gate:
-            rows.append(dict(row(label, metric_name(case), finest, gate["tolerance"], gate["why"]), scheme=s, gated=True))
-        else:  # only the order is gated: the magnitude is the scheme's own constant
-            finest["note"] = (finest["note"] + "; " if finest["note"] else "") + "magnitude reported, the order gated"
-            rows.append(dict(row(label, metric_name(case), finest, None, gate.get("why", ""), passed=finest["valid"]),
-                             scheme=s, gated=False))
         low = claimed - gate["order_shortfall"]
         short = p is None or p < low
         rr = {"value": p, "reference": claimed, "source": f"claimed order of {s} (quicksand schemes --json)", "wall": 0.0,
@@ -477,6 +465,19 @@ def run_matrix_case(case, solver, mode, mc, out, names, registry, conv_rows, ord
             r_order["flag"] = f"order shortfall: observed {fmt(p)} against the claimed {claimed:g} (flagged: a claim of order {claimed:g} is not failed on it)"
         rows.append(r_order)
     return rows
+
+
+def magnitude_row(case, label, r, gate, claimed, scheme):
+    """A matrix run's (or a sweep's finest point's) row: gated by the claim's tolerance; reported
+    only where the claim has no table, or a table without a tolerance (only its order is gated:
+    the magnitude is the scheme's own constant)."""
+    if gate is not None and "tolerance" in gate:
+        return dict(row(label, metric_name(case), r, gate["tolerance"], gate["why"]), scheme=scheme, gated=True)
+    r = dict(r)
+    add_note(r, f"no bound for claimed order {claimed:g}: reported only" if gate is None
+             else "magnitude reported, the order gated")
+    return dict(row(label, metric_name(case), r, None, (gate or {}).get("why", ""), passed=r["valid"]),
+                scheme=scheme, gated=False)
 
 
 def scheme_verdicts(rows, registry):
