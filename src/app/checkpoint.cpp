@@ -12,7 +12,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '2'};  // 002: deposition_converged
+constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '3'};  // 002: deposition_converged; 003: extrapolation
 
 // Raw native-endian values: a checkpoint is resumed by the same build on the same machine.
 struct Out {
@@ -125,6 +125,10 @@ void write_checkpoint(const std::filesystem::path& out_dir, const QuickCheckpoin
       o.vec(m.df_prev);
       o.pod(m.tail);
       o.pod(m.windows);
+      o.pod(r.extrapolations);
+      o.pod(r.extrapolation_windows);
+      o.pod(std::uint64_t(r.extrapolation_states.size()));
+      for (const auto& x : r.extrapolation_states) o.vec(x);
     }
     if (!o.f) throw std::runtime_error(fmt::format("{}: writing the checkpoint failed (disk full?)", tmp.string()));
   }
@@ -165,6 +169,11 @@ QuickCheckpoint read_checkpoint(const std::filesystem::path& out_dir) {
     m.df_prev = in.vec<std::array<double, 3>>();
     m.tail = in.pod<double>();
     m.windows = in.pod<int>();
+    r.extrapolations = in.pod<int>();
+    r.extrapolation_windows = in.pod<int>();
+    const auto held = in.pod<std::uint64_t>();
+    if (held > 9) throw InputError(fmt::format("{}: corrupt checkpoint ({} extrapolation states)", path.string(), held));
+    for (std::uint64_t i = 0; i < held; ++i) r.extrapolation_states.push_back(in.vec<double>());
     c.reference = std::move(r);
   }
   if (c.x.size() != c.d.size() || c.y.size() != c.d.size() || c.z.size() != c.d.size())

@@ -182,6 +182,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.steady.max_steps = sc.flow.max_steps;
   q.steady.tolerance = sc.flow.tolerance;
   q.steady.check_every = sc.flow.check_every;
+  q.steady.extrapolation_order = sc.extrapolation;
   q.i_max = sc.i_max;
   q.i_steps = sc.i_steps;
   q.i_ref = sc.i_ref;
@@ -337,6 +338,8 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                                               {"grain_force", finite(ref.grain_force_error)},
                                               {"velocity", finite(ref.velocity_error)},
                                               {"decay_per_window", finite(ref.decay_rate)}, {"window", ref.window},
+                                              {"extrapolations", ref.extrapolations},
+                                              {"met_by", ref.met_by_jump ? "extrapolation_jump" : "decay"},
                                               {"tolerance", q_tolerance}}}};
   j["submerged_weight_total"] = W;
   j["sigma_zz_bottom_at_rest"] = R.sigma_bottom_0;

@@ -140,6 +140,8 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
   s.grain_force_error = rep.object_force_error;
   s.velocity_error = rep.velocity_error;
   s.window = rep.window;
+  s.extrapolations = rep.extrapolations;
+  s.met_by_jump = rep.met_by_jump;
   s.steps_run = rep.steps_run;
   s.resumed_at = rep.resumed_at;
   const auto f = solver_->object_forces(centres_lu_);

@@ -64,6 +64,8 @@ struct FixedBedSolution {
   double decay_rate = 0, error_estimate = 0;
   double total_force_error = 0, grain_force_error = 0, velocity_error = 0;
   long window = 0;
+  int extrapolations = 0;    // state extrapolations applied (lbm::SteadyOptions::extrapolation_order)
+  bool met_by_jump = false;  // the rule met by an extrapolation's change rather than the decay estimate
   long steps_run = 0, resumed_at = 0;  // lbm::SteadyReport's: sweeps of this process, and the resumed step
   double wall_time_s = 0;
 };

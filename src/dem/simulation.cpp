@@ -18,6 +18,17 @@ namespace {
 // slower on 2 busy cores with OpenMP than serially); the results are the same bits either way.
 constexpr long long kParallelMinPairs = 16384;
 constexpr long long kParallelMinGrains = 4096;
+// OpenMP's `if` clause still forks a team of one, a few microseconds per region: 8 % of a
+// 200-grain step. Below the thresholds the loops run plain.
+template <class F>
+inline void for_each_index(long long n, bool parallel, F&& f) {
+  if (parallel) {
+#pragma omp parallel for schedule(static)
+    for (long long i = 0; i < n; ++i) f(i);
+  } else {
+    for (long long i = 0; i < n; ++i) f(i);
+  }
+}
 
 double wrap(double v, double l) {
   v = std::fmod(v, l);
@@ -164,8 +175,7 @@ void Simulation::contact_sweep() const {
     history_pending_ = true;
   }
 
-#pragma omp parallel for schedule(static) if (np >= kParallelMinPairs)
-  for (long long k = 0; k < np; ++k) {
+  for_each_index(np, np >= kParallelMinPairs, [&](long long k) {
     const Pair& p = pairs_[k];
     const Vec3 l = g_.x[p.i] - g_.x[p.j] - Vec3(p.sx * lx, p.sy * ly, 0.0);
     const double dist = l.norm();
@@ -174,7 +184,7 @@ void Simulation::contact_sweep() const {
     if (!(gap < 0.0) || !(dist > 0.0)) {
       pactive_[k] = 0;
       if constexpr (kSpring) pspring_[k] = Vec3::Zero();  // the contact opened: its history goes
-      continue;
+      return;
     }
     const Vec3 nrm = l / dist;
     const Vec3 vrel = vp_[p.i] - vp_[p.j];
@@ -201,16 +211,15 @@ void Simulation::contact_sweep() const {
     ptj_[k] = -rj * nxf;
     pnormal_[k] = c.normal;
     pactive_[k] = 1;
-  }
+  });
 
-#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
-  for (long long i = 0; i < n; ++i) {
+  for_each_index(n, n >= kParallelMinGrains, [&](long long i) {
     const double r = 0.5 * g_.d[i];
     const double gap = g_.x[i].z() - r;
     if (!(gap < 0.0)) {
       factive_[i] = 0;
       if constexpr (kSpring) ffspring_[i] = Vec3::Zero();
-      continue;
+      return;
     }
     const Vec3 nrm(0.0, 0.0, 1.0);
     const Vec3 vc = vp_[i] - r * wp_[i].cross(nrm);
@@ -229,12 +238,12 @@ void Simulation::contact_sweep() const {
     ftf_[i] = -r * nrm.cross(c.force);
     fnormal_[i] = c.normal;
     factive_[i] = 1;
-  }
+  });
 }
 
 void Simulation::compute_forces() const {
   const long long n = static_cast<long long>(g_.size());
-  const double lx = box_.lx, ly = box_.ly, dt = dt_;
+  const double dt = dt_;
   pf_.resize(pairs_.size());
   pti_.resize(pairs_.size());
   ptj_.resize(pairs_.size());
@@ -246,11 +255,10 @@ void Simulation::compute_forces() const {
   // alpha = 0.5 and dt = t_c / 20).
   vp_.resize(g_.size());
   wp_.resize(g_.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
-  for (long long i = 0; i < n; ++i) {
+  for_each_index(n, n >= kParallelMinGrains, [&](long long i) {
     vp_[i] = g_.v[i] + (0.5 * dt) * acc_[i];
     wp_[i] = g_.w[i] + (0.5 * dt) * ang_acc_[i];
-  }
+  });
   // One dispatch per evaluation, none per contact.
   switch (law_.scheme) {
     case ContactScheme::paper: contact_sweep<ContactScheme::paper>(); break;
@@ -260,7 +268,6 @@ void Simulation::compute_forces() const {
   // Serial sums in a fixed order: bit-identical for any thread count.
   std::fill(force_.begin(), force_.end(), Vec3::Zero());
   std::fill(torque_.begin(), torque_.end(), Vec3::Zero());
-  contacts_.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     if (!pactive_[k]) continue;
     const Pair& p = pairs_[k];
@@ -268,24 +275,37 @@ void Simulation::compute_forces() const {
     force_[p.j] -= pf_[k];
     torque_[p.i] += pti_[k];
     torque_[p.j] += ptj_[k];
-    const Vec3 l = g_.x[p.i] - g_.x[p.j] - Vec3(p.sx * lx, p.sy * ly, 0.0);
-    contacts_.push_back({p.i, p.j, l, pf_[k], pnormal_[k]});
   }
   for (std::size_t i = 0; i < g_.size(); ++i) {
     if (!factive_[i]) continue;
     force_[i] += ff_[i];
     torque_[i] += ftf_[i];
-    contacts_.push_back({static_cast<int>(i), -1, Vec3(0.0, 0.0, g_.x[i].z()), ff_[i], fnormal_[i]});
   }
   forces_valid_ = true;
+  contacts_valid_ = false;  // the records only when asked for (stress, equilibrium): 12 % of a step
+}
+
+void Simulation::build_contacts() const {
+  if (!forces_valid_) compute_forces();
+  if (contacts_valid_) return;
+  const double lx = box_.lx, ly = box_.ly;
+  contacts_.clear();
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pactive_[k]) continue;
+    const Pair& p = pairs_[k];
+    const Vec3 l = g_.x[p.i] - g_.x[p.j] - Vec3(p.sx * lx, p.sy * ly, 0.0);
+    contacts_.push_back({p.i, p.j, l, pf_[k], pnormal_[k]});
+  }
+  for (std::size_t i = 0; i < g_.size(); ++i)
+    if (factive_[i]) contacts_.push_back({static_cast<int>(i), -1, Vec3(0.0, 0.0, g_.x[i].z()), ff_[i], fnormal_[i]});
+  contacts_valid_ = true;
 }
 
 void Simulation::step() {
   if (!forces_valid_) compute_forces();
   const long long n = static_cast<long long>(g_.size());
   const double dt = dt_;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinGrains)
-  for (long long i = 0; i < n; ++i) {
+  for_each_index(n, n >= kParallelMinGrains, [&](long long i) {
     acc_[i] = (force_[i] + body_[i]) / g_.m[i];
     ang_acc_[i] = torque_[i] / g_.inertia[i];
     g_.v[i] += dt * acc_[i];
@@ -294,7 +314,7 @@ void Simulation::step() {
     g_.x[i] += dx;
     disp_[i] += dx;
     since_build_[i] += dx;
-  }
+  });
   if (history_pending_) {  // the forces just used came with this history: it is now the state's
     spring_.swap(pspring_);
     fspring_.swap(ffspring_);
@@ -324,6 +344,7 @@ Equilibrium Simulation::equilibrium() const {
     msum += g_.m[i];
     dsum += g_.d[i];
   }
+  build_contacts();
   double contact = 0.0;
   for (const auto& c : contacts_) contact += c.force.norm();
   e.contacts = contacts_.size();
@@ -383,7 +404,7 @@ RelaxResult Simulation::relax(const RelaxCriteria& c, const std::function<void(l
 }
 
 const std::vector<ContactRecord>& Simulation::contacts() const {
-  if (!forces_valid_) compute_forces();
+  build_contacts();
   return contacts_;
 }
 

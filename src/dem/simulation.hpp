@@ -147,6 +147,8 @@ class Simulation {
   std::vector<Pair> pairs_;
   mutable bool forces_valid_ = false;
   mutable std::vector<ContactRecord> contacts_;
+  mutable bool contacts_valid_ = false;
+  void build_contacts() const;
   mutable std::vector<Vec3> force_, torque_;      // contact sums per grain
   mutable std::vector<Vec3> vp_, wp_;             // velocities predicted at t for the law
   mutable std::vector<Vec3> pf_, pti_, ptj_;      // per-pair force on i, torques on i and j

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
+#include "lbm/extrapolation.hpp"
 
 namespace qs::lbm {
 namespace {
@@ -52,17 +53,19 @@ constexpr double kSteadyRatio = 0.1;
 // to 1.45 x the estimate at tau = 0.7 (0.95-1.02 x at 0.8-1), the ratio still creeping up within
 // the band above (validation/steady_study.py).
 constexpr double kSafety = 2.0;
-}  // namespace
-
-std::vector<V3> SteadyMonitor::with_offset(const std::vector<ObjectForce>& f) const {
+constexpr double kJumpSafety = 4.0;  // see SteadyExtrapolation::jump_met
+std::vector<V3> with_offsets(const std::vector<ObjectForce>& f, const std::vector<V3>& offset) {
   std::vector<V3> out(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) {
     out[k] = f[k].force;
-    if (k < o_.force_offset.size())
-      for (int a = 0; a < 3; ++a) out[k][a] += o_.force_offset[k][a];
+    if (k < offset.size())
+      for (int a = 0; a < 3; ++a) out[k][a] += offset[k][a];
   }
   return out;
 }
+}  // namespace
+
+std::vector<V3> SteadyMonitor::with_offset(const std::vector<ObjectForce>& f) const { return with_offsets(f, o_.force_offset); }
 
 void SteadyMonitor::start(const V3& velocity_sum, const std::vector<ObjectForce>& forces) {
   u_prev_ = velocity_sum;
@@ -178,6 +181,65 @@ V3 SteadyMonitor::extrapolated_velocity_sum() const {
   return u;
 }
 
+struct SteadyExtrapolation::Impl {
+  StateExtrapolation x;
+};
+SteadyExtrapolation::SteadyExtrapolation(const SteadyOptions& o) : max_(o.max_extrapolations), o_(o) {
+  if (o.extrapolation_order <= 0) return;
+  impl_ = std::make_unique<Impl>(Impl{StateExtrapolation(o.extrapolation_order)});
+  every_ = std::max(o.extrapolation_every > 0 ? o.extrapolation_every : o.extrapolation_order + 2, o.extrapolation_order + 1);
+}
+SteadyExtrapolation::~SteadyExtrapolation() = default;
+bool SteadyExtrapolation::active() const { return impl_ != nullptr; }
+void SteadyExtrapolation::start(const FlowSolver& s) {
+  if (!impl_) return;
+  impl_->x.clear();
+  since_ = 1;  // a start from a guess is like a jump, but its first window needs no skipping
+  s.populations(state_);
+  impl_->x.add(state_);
+}
+bool SteadyExtrapolation::after_window(FlowSolver& s, SteadyMonitor& mon) {
+  if (!impl_ || applied_ >= max_) return false;
+  ++since_;
+  s.populations(state_);
+  impl_->x.add(state_);  // holds the latest order + 2
+  if (since_ == 1) {  // the first window after a jump: the monitor starts here
+    mon.start(s.moments().velocity_sum, s.object_forces({}));
+    return false;
+  }
+  if (since_ < every_ || !impl_->x.ready()) return false;
+  const auto u0 = s.moments().velocity_sum;
+  const auto f0 = with_offsets(s.object_forces({}), o_.force_offset);
+  state_ = impl_->x.extrapolate();
+  last_ratio_ = impl_->x.residual_ratio();
+  s.set_populations(state_, s.steps_done());
+  ++applied_;
+  since_ = 0;
+  const auto u1 = s.moments().velocity_sum;
+  const auto forces = s.object_forces({});
+  const auto f1 = with_offsets(forces, o_.force_offset);
+  std::vector<V3> df(f1.size());
+  double worst = 0;
+  for (std::size_t k = 0; k < f1.size(); ++k) {
+    df[k] = sub(f1[k], f0[k]);
+    worst = std::max(worst, norm3(df[k]));
+  }
+  jump_ = {ratio(norm3(sum(df)), norm3(sum(f1))), ratio(worst, mean_force(f1)), ratio(norm3(sub(u1, u0)), norm3(u1))};
+  const double tol_u = o_.velocity_tolerance > 0 ? o_.velocity_tolerance : o_.tolerance;
+  jump_met_ = o_.rule == StopRule::extrapolated && kJumpSafety * std::max(jump_[0], jump_[1]) < o_.tolerance &&
+              kJumpSafety * jump_[2] < tol_u;
+  mon.start(u1, forces);
+  return true;
+}
+std::vector<std::vector<double>> SteadyExtrapolation::held() const {
+  return impl_ ? impl_->x.held() : std::vector<std::vector<double>>{};
+}
+void SteadyExtrapolation::restore(std::vector<std::vector<double>> held, int applied, int since) {
+  applied_ = applied;
+  since_ = since;
+  if (impl_) impl_->x.restore(std::move(held));
+}
+
 namespace {
 SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window, long done, bool met, double& first) {
   SteadyOutlook out;
@@ -216,17 +278,25 @@ SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window
 
 SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress, const SteadyHooks& hooks) {
   const auto& t = s.topology();
-  const long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
+  // Even: the forces carry a mode that flips sign every step and decays at ~1e-4 per step (1e-2 of
+  // the worst grain's force after 20 000 steps on the paper scene at tau 1), so windows of an odd
+  // length never see a steady state and an extrapolation over them converges to a wrong one.
+  long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
+  window += window % 2;
   SteadyMonitor mon(o);
   bool converged = false;
   long done = 0;
   double first = 0;  // the first window's measure, for the progress fraction
+  SteadyExtrapolation ex(o);
+  bool jump_met = false;
   if (hooks.resume) {
     s.set_populations(hooks.resume->populations, hooks.resume->solver_steps);
     mon.restore(hooks.resume->monitor);
     done = hooks.resume->done;
+    ex.restore(hooks.resume->extrapolation_states, hooks.resume->extrapolations, hooks.resume->extrapolation_windows);
   } else {
     mon.start(s.moments().velocity_sum, s.object_forces({}));
+    ex.start(s);
   }
   const long entry_steps = s.steps_done();
   const auto checkpoint = [&] {
@@ -235,6 +305,9 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     c.solver_steps = s.steps_done();
     c.done = done;
     c.monitor = mon.state();
+    c.extrapolation_states = ex.held();
+    c.extrapolations = ex.applied();
+    c.extrapolation_windows = ex.windows_since();
     return c;
   };
   while (done < o.max_steps) {
@@ -249,11 +322,18 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
           "lattice units); lower the pressure drop or body force (Mach), raise lattice.tau, or refine the lattice",
           s.steps_done(), x[0], x[1], x[2], h.rho_min, h.rho_max, h.u_max));
     }
-    const bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
+    bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
+    const SteadyReport seen = mon.report();  // this window's, before an extrapolation restarts the monitor
+    bool jumped = false;
+    if (!(done >= o.min_steps && met) && done < o.max_steps) jumped = ex.after_window(s, mon);
+    if (jumped && ex.jump_met() && done >= o.min_steps) {
+      jump_met = true;
+      met = true;
+    }
     if (hooks.save && hooks.wanted && hooks.wanted()) hooks.save(checkpoint(), false);
     try {
       if (progress)
-        progress(s.steps_done(), outlook(mon.report(), o, window, done, (done >= o.min_steps && met) || done >= o.max_steps, first),
+        progress(s.steps_done(), outlook(seen, o, window, done, (done >= o.min_steps && met) || done >= o.max_steps, first),
                  h);
     } catch (const Interrupted&) {
       if (hooks.save) hooks.save(checkpoint(), true);
@@ -266,6 +346,16 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   }
   SteadyReport r = mon.report();
   r.converged = converged;
+  r.extrapolations = ex.applied();
+  if (ex.applied() > 0) r.jump = std::max({ex.last_jump()[0], ex.last_jump()[1], ex.last_jump()[2]});
+  if (jump_met) {  // the monitor restarted at the jump: the estimate is the jump's change times
+    // kJumpSafety / kSafety, so that both ways of meeting the rule read kSafety x estimate < tolerance
+    r.met_by_jump = true;
+    r.total_force_error = ex.last_jump()[0] * kJumpSafety / kSafety;
+    r.object_force_error = ex.last_jump()[1] * kJumpSafety / kSafety;
+    r.velocity_error = ex.last_jump()[2] * kJumpSafety / kSafety;
+    r.error_estimate = std::max({r.total_force_error, r.object_force_error, r.velocity_error});
+  }
   r.window = window;
   r.steps = s.steps_done();
   r.steps_run = s.steps_done() - entry_steps;

@@ -23,10 +23,13 @@
 //                 tolerance (round-off hides the decay; the tail could reach the tolerance only
 //                 at r > 0.999). tests/unit/lbm/test_steady.cpp checks that the estimate bounds
 //                 the true error to a reference.
+//                 With the state extrapolation (extrapolation_order > 0) the rule is also met by
+//                 a jump whose change is below a quarter of the tolerance (SteadyExtrapolation).
 #include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "lbm/solver.hpp"
@@ -47,6 +50,16 @@ struct SteadyOptions {
   // Per entry of object_forces (objects, then walls): added to the force before the relative
   // measures (a caller that reports F + G V_i per grain gives G V_i). Empty: none.
   std::vector<std::array<double, 3>> force_offset;
+  // Reduced rank extrapolation of the state (lbm/extrapolation.hpp): every extrapolation_order + 1
+  // windows the state is replaced by the RRE combination of the last extrapolation_order + 2
+  // window-end states, and the monitor starts afresh from it (its decay ratios are of the plain
+  // iteration only, so the stop rule still judges a state the solver itself reached). 0: off.
+  // At most max_extrapolations cycles. Costs extrapolation_order + 2 copies of the populations.
+  int extrapolation_order = 0;
+  int max_extrapolations = 50;
+  // Windows per cycle (0: order + 2). The window right after a jump is left out of both the
+  // extrapolation and the monitor: the jump's fast transients would spoil the decay ratios.
+  int extrapolation_every = 0;
 };
 
 struct SteadyReport {
@@ -54,6 +67,12 @@ struct SteadyReport {
   long steps_run = 0;   // sweeps this call made: steps less those of a resumed checkpoint
   long resumed_at = 0;  // the solver's step count at the checkpoint resumed from; 0 when not resumed
   bool converged = false;
+  int extrapolations = 0;  // state extrapolations applied (SteadyOptions::extrapolation_order)
+  // How the extrapolated rule was met: by the monitor's decay estimate, or by an extrapolation's
+  // jump (its relative change of the total force, the worst object's force and the velocity sum,
+  // each times kJumpSafety = 4, below the tolerance; see SteadyExtrapolation).
+  bool met_by_jump = false;
+  double jump = std::numeric_limits<double>::infinity();  // the last extrapolation's change, max of the three
   double residual = 0;
   double velocity_residual = 0, force_residual = 0;
   // The geometric estimate (whatever the rule): r, the decay of the change per window, and the
@@ -108,6 +127,42 @@ class SteadyMonitor {
   int windows_ = 0;
 };
 
+// The extrapolation cycle of run_to_steady (SteadyOptions::extrapolation_order), apart so that a
+// caller stepping the solver itself (the convergence study) applies the same one. Inactive at
+// order 0.
+class SteadyExtrapolation {
+ public:
+  explicit SteadyExtrapolation(const SteadyOptions& o);
+  ~SteadyExtrapolation();
+  bool active() const;
+  void start(const FlowSolver& s);  // the state the first cycle starts from
+  // After a window that did not meet the rule: the state joins the cycle; a full cycle is replaced
+  // by its extrapolation, and the monitor starts afresh from it. True when the state was replaced.
+  bool after_window(FlowSolver& s, SteadyMonitor& mon);
+  // The last jump's relative change (total force, worst object over the mean |F|, velocity sum),
+  // and whether it meets the rule: each times 4 below its tolerance. The error left after a jump
+  // was up to 3.4 x its change on the paper scene (tau 0.6-1, orders 2-5, validation/steady_study.py),
+  // the remaining modes being those the cycle could not see; the monitor's decay estimate,
+  // restarted at every jump, would need ~30 plain windows to settle on the slowest of them.
+  std::array<double, 3> last_jump() const { return jump_; }
+  bool jump_met() const { return jump_met_; }
+  int applied() const { return applied_; }
+  double last_residual_ratio() const { return last_ratio_; }
+  std::vector<std::vector<double>> held() const;
+  void restore(std::vector<std::vector<double>> held, int applied, int since);
+  int windows_since() const { return since_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int max_ = 0, applied_ = 0, every_ = 0, since_ = 0;
+  double last_ratio_ = 1;
+  std::array<double, 3> jump_{};
+  bool jump_met_ = false;
+  SteadyOptions o_;
+  std::vector<double> state_;
+};
+
 // Where a solve stands after a window, for its progress line: the stop rule's measure against
 // its target and, from the decay per window, the steps still to come (the measure falls by r per
 // window: log(target/measure)/log(r) windows).
@@ -131,6 +186,9 @@ struct SteadyCheckpoint {
   std::vector<double> populations;
   long solver_steps = 0, done = 0;
   SteadyMonitor::State monitor;
+  // The extrapolation's window-end states held so far in its cycle, and the cycles applied.
+  std::vector<std::vector<double>> extrapolation_states;
+  int extrapolations = 0, extrapolation_windows = 0;
 };
 // Called after every window with the state to save (cheap to ignore: taken only when asked for
 // through `wanted`), and once more when Interrupted unwinds the solve, with forced = true.

@@ -39,6 +39,7 @@ struct QuickScene {
   // [flow]
   RunSpec flow;                   // flow.max_steps, flow.tolerance, flow.check_every
   int buffer_nodes = 3;           // flow.buffer_nodes
+  int extrapolation = 3;          // flow.extrapolation: the order of the state extrapolation (0: off)
   // [onset]
   double motion_threshold = 0.1;  // onset.motion_threshold, fraction of d_min
   double bulk_fraction = 0.5;     // onset.bulk_fraction: the sample moves when this fraction of grains moved

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Issue 17: a quick condition stopped by SIGTERM in its LBM reference solve and resumed with
 --resume gives the same result.json figures as a run straight through, bit for bit (every number
-but the wall times). The solve is made long enough to be caught mid-way (flow.tolerance = 1e-7).
+but the wall times). The solve is made long enough to be caught mid-way (flow.tolerance = 1e-7, 10 nodes per d_min); it
+resumes with the extrapolation's held states (checkpoint format 003).
 usage: check_resume.py QUICKSAND OUT_DIR"""
 import json
 import pathlib
@@ -16,7 +17,8 @@ TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
 SCENE = ROOT / "scenes/quick/small-30.toml"
-SETS = ["--set", "flow.tolerance=1e-7", "--set", "gradient.steps=6"]
+# 10 nodes per d_min: the extrapolated solve (issue 14) is over in ~1 s at the scene's 6
+SETS = ["--set", "flow.tolerance=1e-7", "--set", "gradient.steps=6", "--set", "lattice.nodes_per_d_min=10"]
 # what differs by design: timings, and the record of the resume itself (checked below)
 TIMING = {"wall_time_s", "peak_memory_mib", "resumed", "lbm_steps_this_run", "resumed_at_step", "command"}
 

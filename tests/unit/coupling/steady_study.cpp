@@ -35,7 +35,9 @@
 // darcy_factor=1), keep_re=0|1 (paper: the drive times (nu / nu(tau = 1))^2, the Reynolds number
 // of tau = 1, as run_quick_condition's automatic reference gradient does), rescale=N with
 // rescale_every=S (sc: after each of the first N spans of S steps, default the window, scale the
-// deviation from rest so that the total force matches the periodic force balance G x fluid nodes).
+// deviation from rest so that the total force matches the periodic force balance G x fluid nodes),
+// extrapolate=K (run_to_steady's state extrapolation of order K until the extrapolated rule fires;
+// max_extrapolations=50).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -250,8 +252,13 @@ int main(int argc, char** argv) {
     const long window = a.num("window", 0) > 0 ? long(a.num("window", 0))
                                                : std::max<long>(50, 2L * std::max({c.t->nx(), c.t->ny(), c.t->nz()}));
     for (std::size_t k = 0; k < c.cells.size(); ++k) so.force_offset.push_back({0, 0, c.G * c.cells[k]});
+    so.extrapolation_order = int(a.num("extrapolate", 0));
+    so.max_extrapolations = int(a.num("max_extrapolations", so.max_extrapolations));
+    so.extrapolation_every = int(a.num("extrapolate_every", 0));
     lbm::SteadyMonitor mon(so);
     mon.start(c.s->moments().velocity_sum, c.s->object_forces({}));
+    lbm::SteadyExtrapolation exs(so);
+    exs.start(*c.s);
     fmt::print("{}; tau {}, nu {:.5g}, G {:.4g} lu, window {}\n", c.describe, tau, c.nu, c.G, window);
     std::fflush(stdout);
 
@@ -308,7 +315,15 @@ int main(int argc, char** argv) {
       }
       if (done % window != 0) continue;
       const bool met = mon.update(c.s->moments().velocity_sum, c.s->object_forces({}));
-      const auto& r = mon.report();
+      const lbm::SteadyReport r = mon.report();
+      // as run_to_steady: extrapolate until the stop rule has fired (then the plain iteration goes on)
+      if (!met && new_stop < 0 && exs.after_window(*c.s, mon)) {
+        const Errors jump = compare(c.state(), st), after = ref.f.empty() ? Errors{} : compare(c.state(), ref);
+        fmt::print("  step {:>7}  extrapolation {} (residual ratio {:.3e}): jump total {:.2e} worst {:.2e} flux {:.2e}; "
+                   "error before {:.2e} after {:.2e}; monitor estimate before {:.2e}\n",
+                   done, exs.applied(), exs.last_residual_ratio(), jump.total, jump.worst, jump.flux, e.fw(), after.fw(),
+                   r.error_estimate);
+      }
       State x;
       const auto xf = mon.extrapolated_forces();
       for (std::size_t k = 0; k < c.cells.size(); ++k) {
@@ -368,6 +383,7 @@ int main(int argc, char** argv) {
     const auto jn = [](double x) { return std::isfinite(x) ? fmt::format("{:.4e}", x) : std::string("null"); };
     sum << "{\n" << fmt::format("  \"case\": \"{}\", \"tau\": {}, \"start\": \"{}\", \"nu\": {:.8g}, \"G\": {:.8g}, \"window\": {},\n",
                                 a.get("case", "paper"), tau, start, c.nu, c.G, window);
+    sum << fmt::format("  \"extrapolations\": {},\n", exs.applied());
     sum << fmt::format("  \"steps_run\": {}, \"final_residual\": {}, \"final_estimate\": {},\n", done, jn(rf.residual),
                        jn(rf.error_estimate));
     if (!samples.empty())

@@ -122,7 +122,7 @@ std::unique_ptr<FlowSolver> start(const Topology& t, bool periodic, double tau) 
   return s;
 }
 
-void check_lattice_case(bool periodic, double tau) {
+void check_lattice_case(bool periodic, double tau, int extrapolation = 0) {
   const auto topo = column(periodic);
   Truth t;
   {
@@ -139,8 +139,10 @@ void check_lattice_case(bool periodic, double tau) {
     SteadyOptions o;
     o.rule = StopRule::extrapolated;
     o.tolerance = tol;
+    o.extrapolation_order = extrapolation;
     const auto rep = run_to_steady(*s, o);
     ASSERT_TRUE(rep.converged);
+    if (extrapolation > 0) EXPECT_GT(rep.extrapolations, 0);
     const auto d = distance(s->object_forces({}), s->moments().velocity_sum, t);
     const double worst = std::max({d[0], d[1], d[2]});
     EXPECT_LT(worst, tol) << (periodic ? "periodic" : "column") << " tau " << tau << " tol " << tol << ": stopped at "
@@ -148,11 +150,14 @@ void check_lattice_case(bool periodic, double tau) {
                           << rep.error_estimate << "), true distance " << d[0] << " " << d[1] << " " << d[2];
     EXPECT_TRUE(rep.error_estimate < tol || rep.residual < 1e-3 * tol);
     // and the estimate it stopped on bounds the true distance (to a factor for the second mode's tail)
-    if (rep.geometric) {
-      EXPECT_LE(worst, 1.5 * rep.error_estimate) << "estimate " << rep.error_estimate << " true " << worst;
+    // (after a jump the modes left are mixed and the estimate less sharp: there to the rule's own
+    // margin, kSafety = 2, which is what keeps the stop within the tolerance)
+    if (rep.geometric && !rep.met_by_jump) {
+      EXPECT_LE(worst, (extrapolation > 0 ? 2.0 : 1.5) * rep.error_estimate) << "estimate " << rep.error_estimate << " true " << worst;
     }
-    std::printf("  %s tau %g tol %g: %ld steps, r %.4f, estimate %.3e, true %.3e\n", periodic ? "periodic" : "column", tau,
-                tol, rep.steps, rep.decay_rate, rep.error_estimate, worst);
+    std::printf("  %s tau %g tol %g extrapolation %d: %ld steps (%d jumps%s), r %.4f, estimate %.3e, true %.3e\n",
+                periodic ? "periodic" : "column", tau, tol, extrapolation, rep.steps, rep.extrapolations,
+                rep.met_by_jump ? ", met by the last" : "", rep.decay_rate, rep.error_estimate, worst);
   }
 }
 
@@ -164,6 +169,15 @@ TEST(SteadyMonitor, ColumnBetweenPressureFacesIsBounded) {
 TEST(SteadyMonitor, PeriodicArrayIsBounded) {
   check_lattice_case(true, 1.0);
   check_lattice_case(true, 5.0);
+}
+
+// The same bound with the state extrapolation of the quick condition (order 3): whether the rule
+// is met by the decay estimate or by a jump, the state it stops on is within the tolerance.
+TEST(SteadyMonitor, ExtrapolatedSolvesAreBounded) {
+  check_lattice_case(false, 1.0, 3);
+  check_lattice_case(false, 0.6, 3);
+  check_lattice_case(true, 1.0, 3);
+  check_lattice_case(true, 5.0, 3);
 }
 
 TEST(SteadyMonitor, WindowRuleUnchanged) {
