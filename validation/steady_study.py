@@ -54,6 +54,10 @@ TRIALS = {
             ("tau 0.55", ["tau=0.55", "keep_re=1", "max_steps=13800"]),
             ("tau 0.52", ["tau=0.52", "keep_re=1", "max_steps=24000"]),
             ("tau 0.55, Kozeny-Carman start", ["tau=0.55", "keep_re=1", "start=darcy", "max_steps=3000"]),
+            # the state extrapolation of the quick condition's solve (lbm/extrapolation.hpp)
+            ("tau 0.8, extrapolation 3", ["tau=0.8", "keep_re=1", "extrapolate=3", "max_steps=8000"]),
+            ("tau 1, extrapolation 3", ["tau=1", "keep_re=1", "extrapolate=3", "max_steps=8000"]),
+            ("tau 0.8, extrapolation 5", ["tau=0.8", "keep_re=1", "extrapolate=5", "max_steps=8000"]),
         ],
     },
     "sc": {
@@ -69,6 +73,8 @@ TRIALS = {
             ("tau 5, force-balance rescale 10 x 26 steps", ["tau=5", "rescale=10", "rescale_every=26"]),
             ("tau 10, force-balance rescale x 3 windows", ["tau=10", "rescale=3"]),
             ("tau 10, force-balance rescale 10 x 26 steps", ["tau=10", "rescale=10", "rescale_every=26"]),
+            ("tau 5, extrapolation 3", ["tau=5", "extrapolate=3"]),
+            ("tau 10, extrapolation 3, window 52", ["tau=10", "extrapolate=3", "window=52"]),
         ],
     },
 }
