@@ -221,6 +221,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   so.max_steps = sc.run.max_steps;
   so.tolerance = sc.run.tolerance;
   so.check_every = sc.run.check_every;
+  so.extrapolation_order = sc.run.extrapolation;
   const auto rep = lbm::run_to_steady(*solver, so, [&](long step, const lbm::SteadyOutlook& o, const lbm::Health& h) {
     progress.tick("lbm",
                   {step, o.fraction, o.steps_left, fmt::format("residual {:.1e}", o.target),
@@ -271,7 +272,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   j["error_estimate"] = finite(rep.error_estimate);
   j["steady_estimate"] = {{"total_force", finite(rep.total_force_error)}, {"object_force", finite(rep.object_force_error)},
                           {"velocity", finite(rep.velocity_error)}, {"decay_per_window", finite(rep.decay_rate)},
-                          {"window", rep.window}};
+                          {"window", rep.window}, {"extrapolations", rep.extrapolations}};
   const double umax = solver->health().u_max;
   j["mach"] = umax / std::sqrt(1.0 / 3.0);
   j["reynolds"] = std::abs(units.velocity_to_si(U_lu)) * char_length / sc.fluid.kinematic_viscosity;

@@ -18,6 +18,9 @@ RunSpec read_run(const Reader& r) {
                          {"steady state: relative change of the mean velocity and the total force per check window"});
   s.check_every = r.integer("run.check_every", s.check_every, Range::closed(0, 1e9),
                             {"steps between convergence checks (0: automatic, from the lattice's diffusion time)"});
+  s.extrapolation = int(r.integer("run.extrapolation", s.extrapolation, Range::closed(0, 8),
+                                  {"modes the steady solve extrapolates away every order + 2 windows (reduced rank "
+                                   "extrapolation of the state, lbm/extrapolation.hpp; 0: off)"}));
   return s;
 }
 

@@ -16,6 +16,7 @@ struct RunSpec {
   long long max_steps = 200000;
   double tolerance = 1.0e-8;   // relative change of mean velocity and total force per check window
   long long check_every = 0;   // steps between convergence checks; 0 = automatic
+  int extrapolation = 3;       // order of the state extrapolation (lbm/extrapolation.hpp); 0 = off
 };
 RunSpec read_run(const Reader& r);
 
