@@ -72,6 +72,7 @@ inline scene::SchemeNames registered_schemes() {
     else if (i.kind == "solid_boundary") n.solid_boundary.push_back(name);
     else n.pressure_boundary.push_back(name);
     if (i.tau_free_steady) n.tau_free_steady.push_back(name);
+    if (!i.conserves_mass) n.leaking.push_back(name);
   }
   return n;
 }

@@ -412,6 +412,7 @@ io::Json scheme_card(const lbm::SchemeInfo& s) {
           {"needs_second_node", s.needs_second_node},
           {"tau_free_steady", s.tau_free_steady},
           {"validation_tau", s.validation_tau},
+          {"conserves_mass", s.conserves_mass},
           {"extra", lbm::is_extra_scheme(s.kind, s.name)}};
 }
 

@@ -33,6 +33,11 @@ struct SchemeInfo {
   bool tau_free_steady = false;
   // The tau its accuracy claim is checked at (the validation harness's scheme matrix).
   double validation_tau = 1.0;
+  // Mass is conserved at its links to round-off. A scheme that leaks (interpolated bounce-back) can
+  // leave a nearly closed pore filling at a constant rate, a drift with no steady state, and the
+  // state extrapolation jumps along it: off by default there (Bouzidi on small-30 at 24 nodes per
+  // d_min drifted to rho 1.017 in 20 000 steps and diverged at 60 414 with it).
+  bool conserves_mass = true;
 };
 
 // Parameters a collision operator may use (lattice units).

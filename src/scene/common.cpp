@@ -10,8 +10,9 @@ FluidSpec read_fluid(const Reader& r) {
   return f;
 }
 
-RunSpec read_run(const Reader& r) {
+RunSpec read_run(const Reader& r, int extrapolation) {
   RunSpec s;
+  s.extrapolation = extrapolation;
   s.max_steps = r.integer("run.max_steps", s.max_steps, Range::closed(1, 1e12),
                           {"LBM steps at most; a run that stops here unconverged warns"});
   s.tolerance = r.number("run.tolerance", s.tolerance, "", Range::positive(),
@@ -20,7 +21,7 @@ RunSpec read_run(const Reader& r) {
                             {"steps between convergence checks (0: automatic, from the lattice's diffusion time)"});
   s.extrapolation = int(r.integer("run.extrapolation", s.extrapolation, Range::closed(0, 8),
                                   {"modes the steady solve extrapolates away every order + 2 windows (reduced rank "
-                                   "extrapolation of the state, lbm/extrapolation.hpp; 0: off)"}));
+                                   "extrapolation of the state, lbm/extrapolation.hpp; 0: off)", kExtrapolationDefault}));
   return s;
 }
 

@@ -18,7 +18,11 @@ struct RunSpec {
   long long check_every = 0;   // steps between convergence checks; 0 = automatic
   int extrapolation = 3;       // order of the state extrapolation (lbm/extrapolation.hpp); 0 = off
 };
-RunSpec read_run(const Reader& r);
+// extrapolation: run.extrapolation's default (0 where the solid boundary leaks mass).
+RunSpec read_run(const Reader& r, int extrapolation);
+// The state extrapolation's order unless a scene sets it: 3, or 0 for a scheme that leaks mass.
+inline int default_extrapolation(bool conserves_mass) { return conserves_mass ? 3 : 0; }
+inline constexpr const char* kExtrapolationDefault = "3, or 0 where the solid boundary leaks mass (its card's conserves_mass)";
 
 struct GravitySpec {
   double g = 9.81;  // m/s^2, along -z

@@ -48,7 +48,7 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   s.name = read_name(r, "flow");
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
-  s.run = read_run(r);
+  s.run = read_run(r, default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)));
   s.output = read_output(r, false);
   auto& g = s.geometry;
   g.type = r.choice("geometry.type", {"channel", "duct", "pipe", "sphere_array", "packing"},

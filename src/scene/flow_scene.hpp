@@ -20,6 +20,13 @@ struct SchemeNames {
       if (n == name) return true;
     return false;
   }
+  // schemes that leak mass (SchemeInfo::conserves_mass false): no state extrapolation by default
+  std::vector<std::string> leaking;
+  bool conserves_mass(const std::string& name) const {
+    for (const auto& n : leaking)
+      if (n == name) return false;
+    return true;
+  }
 };
 
 // [lattice] accuracy = "fast" | "balanced" | "accurate": defaults for the solid boundary and the

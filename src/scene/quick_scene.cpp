@@ -66,9 +66,10 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
                                {"steady state: the extrapolated distance to it of the total force and of every grain's "
                                 "force, relative (of the flux: 10x this)"});
   s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9), {"LBM steps between convergence checks (0: automatic)"});
-  s.extrapolation = int(r.integer("flow.extrapolation", s.extrapolation, Range::closed(0, 8),
+  s.extrapolation = int(r.integer("flow.extrapolation", default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)),
+                                  Range::closed(0, 8),
                                   {"modes the steady solve extrapolates away every order + 2 windows (reduced rank "
-                                   "extrapolation of the state, lbm/extrapolation.hpp; 0: off)"}));
+                                   "extrapolation of the state, lbm/extrapolation.hpp; 0: off)", kExtrapolationDefault}));
   s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000),
                                     {"fluid layers between the sample and the pressure faces, below and above"}));
   s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive(),

@@ -22,7 +22,8 @@ struct Bouzidi {
                                    "Bouzidi, Firdaouss & Lallemand 2001, doi:10.1063/1.1399290",
                                    "2 (curved walls)", "small mass leak at curved walls; needs two fluid nodes per link",
                                    /*claimed_order=*/2, /*needs_wall_distance=*/true, /*needs_second_node=*/true,
-                                   /*tau_free_steady=*/false, /*validation_tau=*/1.0};
+                                   /*tau_free_steady=*/false, /*validation_tau=*/1.0,
+                                   /*conserves_mass=*/false};
   template <class Real>
   QS_LBM_KERNEL static Real incoming(const Real* A, std::size_t N, const int32_t* nbr, std::size_t n, int q, const Link& l) {
     const int i = d3q19::opp[q];  // into the solid

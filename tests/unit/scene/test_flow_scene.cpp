@@ -70,3 +70,18 @@ TEST(FlowScene, UnknownPresetIsBadInput) {
   auto r = Reader::from_string(std::string(kBase) + "[lattice]\naccuracy = \"best\"\n");
   EXPECT_THROW(read_flow_scene(r, kNames), qs::InputError);
 }
+
+TEST(FlowScene, NoStateExtrapolationByDefaultWhereTheWallLeaksMass) {
+  // SchemeInfo::conserves_mass false (the registry passes it as SchemeNames::leaking): a leak can
+  // leave a pore filling at a constant rate, and the extrapolation would jump along that drift.
+  SchemeNames names = kNames;
+  names.leaking = {"bouzidi"};
+  const auto scene = [&](const std::string& lattice) {
+    auto r = Reader::from_string("kind = \"flow\"\n[geometry]\ntype = \"sphere_array\"\nsolid_fraction = 0.125\n"
+                                 "diameter = 1e-3\nnodes_per_diameter = 12\n[drive]\npressure_drop = 1e-4\n[lattice]\n" + lattice);
+    return read_flow_scene(r, names);
+  };
+  EXPECT_EQ(scene("solid_boundary = \"halfway_bounce_back\"\n").run.extrapolation, 3);
+  EXPECT_EQ(scene("solid_boundary = \"bouzidi\"\n").run.extrapolation, 0);
+  EXPECT_EQ(scene("solid_boundary = \"bouzidi\"\n[run]\nextrapolation = 2\n").run.extrapolation, 2);
+}
