@@ -45,6 +45,13 @@ double mean_force(const std::vector<V3>& f) {
     }
   return n > 0 ? s / n : 0.0;
 }
+// What both rules measure of a change (df, du) of the forces f and velocity sum u, relative: of
+// the total force, of the worst entry's force over the mean |F|, and of the velocity sum.
+std::array<double, 3> relative_changes(const std::vector<V3>& f, const std::vector<V3>& df, const V3& u, const V3& du) {
+  double worst = 0;
+  for (const auto& d : df) worst = std::max(worst, norm3(d));
+  return {ratio(norm3(sum(df)), norm3(sum(f))), ratio(worst, mean_force(f)), ratio(norm3(du), norm3(u))};
+}
 // Below this share of the tolerance, one window's change cannot add up to the tolerance unless
 // the decay per window is slower than 0.999: converged even where round-off hides the decay.
 constexpr double kFloor = 1e-3;
@@ -126,13 +133,7 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   r_.decay_rate = r;
   tail_ = (!std::isnan(r) && r < 1) ? r / (1 - r) : std::numeric_limits<double>::infinity();
 
-  const V3 total = sum(f);
-  const double fmean = mean_force(f);
-  double worst_change = 0;
-  for (const auto& d : df) worst_change = std::max(worst_change, norm3(d));
-  const double c_total = ratio(norm3(sum(df)), norm3(total));
-  const double c_object = ratio(worst_change, fmean);
-  const double c_velocity = ratio(norm3(du), norm3(u));
+  const auto [c_total, c_object, c_velocity] = relative_changes(f, df, u, du);
   const double c_max = std::max({c_total, c_object, c_velocity});
   if (std::isfinite(tail_)) {
     r_.total_force_error = c_total * tail_;
@@ -219,12 +220,8 @@ bool SteadyExtrapolation::after_window(FlowSolver& s, SteadyMonitor& mon) {
   const auto forces = s.object_forces({});
   const auto f1 = with_offsets(forces, o_.force_offset);
   std::vector<V3> df(f1.size());
-  double worst = 0;
-  for (std::size_t k = 0; k < f1.size(); ++k) {
-    df[k] = sub(f1[k], f0[k]);
-    worst = std::max(worst, norm3(df[k]));
-  }
-  jump_ = {ratio(norm3(sum(df)), norm3(sum(f1))), ratio(worst, mean_force(f1)), ratio(norm3(sub(u1, u0)), norm3(u1))};
+  for (std::size_t k = 0; k < f1.size(); ++k) df[k] = sub(f1[k], f0[k]);
+  jump_ = relative_changes(f1, df, u1, sub(u1, u0));
   const double tol_u = o_.velocity_tolerance > 0 ? o_.velocity_tolerance : o_.tolerance;
   jump_met_ = o_.rule == StopRule::extrapolated && kJumpSafety * std::max(jump_[0], jump_[1]) < o_.tolerance &&
               kJumpSafety * jump_[2] < tol_u;
