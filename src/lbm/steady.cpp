@@ -286,6 +286,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   double first = 0;  // the first window's measure, for the progress fraction
   SteadyExtrapolation ex(o);
   bool jump_met = false;
+  SteadyReport last_window;  // the monitor's report of the last window, before any jump restarted it
   if (hooks.resume) {
     s.set_populations(hooks.resume->populations, hooks.resume->solver_steps);
     mon.restore(hooks.resume->monitor);
@@ -321,6 +322,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     }
     bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
     const SteadyReport seen = mon.report();  // this window's, before an extrapolation restarts the monitor
+    last_window = seen;
     bool jumped = false;
     if (!(done >= o.min_steps && met) && done < o.max_steps) jumped = ex.after_window(s, mon);
     if (jumped && ex.jump_met() && done >= o.min_steps) {
@@ -348,6 +350,12 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   if (jump_met) {  // the monitor restarted at the jump: the estimate is the jump's change times
     // kJumpSafety / kSafety, so that both ways of meeting the rule read kSafety x estimate < tolerance
     r.met_by_jump = true;
+    // the residuals and decay of the window before the jump (the restarted monitor has seen none)
+    r.residual = last_window.residual;
+    r.velocity_residual = last_window.velocity_residual;
+    r.force_residual = last_window.force_residual;
+    r.decay_rate = last_window.decay_rate;
+    r.geometric = last_window.geometric;
     r.total_force_error = ex.last_jump()[0] * kJumpSafety / kSafety;
     r.object_force_error = ex.last_jump()[1] * kJumpSafety / kSafety;
     r.velocity_error = ex.last_jump()[2] * kJumpSafety / kSafety;

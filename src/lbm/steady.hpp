@@ -71,7 +71,7 @@ struct SteadyReport {
   // How the extrapolated rule was met: by the monitor's decay estimate, or by an extrapolation's
   // jump (its relative change of the total force, the worst object's force and the velocity sum,
   // each times kJumpSafety = 4, below the tolerance; see SteadyExtrapolation).
-  bool met_by_jump = false;
+  bool met_by_jump = false;  // (residual and decay_rate are then the window's before the jump)
   double jump = std::numeric_limits<double>::infinity();  // the last extrapolation's change, max of the three
   double residual = 0;
   double velocity_residual = 0, force_residual = 0;
