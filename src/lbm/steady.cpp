@@ -191,7 +191,6 @@ SteadyExtrapolation::SteadyExtrapolation(const SteadyOptions& o) : max_(o.max_ex
   every_ = std::max(o.extrapolation_every > 0 ? o.extrapolation_every : o.extrapolation_order + 2, o.extrapolation_order + 1);
 }
 SteadyExtrapolation::~SteadyExtrapolation() = default;
-bool SteadyExtrapolation::active() const { return impl_ != nullptr; }
 void SteadyExtrapolation::start(const FlowSolver& s) {
   if (!impl_) return;
   impl_->x.clear();
@@ -346,7 +345,6 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   SteadyReport r = mon.report();
   r.converged = converged;
   r.extrapolations = ex.applied();
-  if (ex.applied() > 0) r.jump = std::max({ex.last_jump()[0], ex.last_jump()[1], ex.last_jump()[2]});
   if (jump_met) {  // the monitor restarted at the jump: the estimate is the jump's change times
     // kJumpSafety / kSafety, so that both ways of meeting the rule read kSafety x estimate < tolerance
     r.met_by_jump = true;

@@ -72,7 +72,6 @@ struct SteadyReport {
   // jump (its relative change of the total force, the worst object's force and the velocity sum,
   // each times kJumpSafety = 4, below the tolerance; see SteadyExtrapolation).
   bool met_by_jump = false;  // (residual and decay_rate are then the window's before the jump)
-  double jump = std::numeric_limits<double>::infinity();  // the last extrapolation's change, max of the three
   double residual = 0;
   double velocity_residual = 0, force_residual = 0;
   // The geometric estimate (whatever the rule): r, the decay of the change per window, and the
@@ -134,7 +133,6 @@ class SteadyExtrapolation {
  public:
   explicit SteadyExtrapolation(const SteadyOptions& o);
   ~SteadyExtrapolation();
-  bool active() const;
   void start(const FlowSolver& s);  // the state the first cycle starts from
   // After a window that did not meet the rule: the state joins the cycle; a full cycle is replaced
   // by its extrapolation, and the monitor starts afresh from it. True when the state was replaced.
