@@ -22,12 +22,6 @@ void StateExtrapolation::restore(std::vector<std::vector<double>> held) {
   x_ = std::move(held);
 }
 
-std::size_t StateExtrapolation::memory_bytes() const {
-  std::size_t b = 0;
-  for (const auto& x : x_) b += x.capacity() * sizeof(double);
-  return b;
-}
-
 namespace {
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
   double s = 0;

@@ -17,22 +17,19 @@ namespace qs::lbm {
 class StateExtrapolation {
  public:
   explicit StateExtrapolation(int order);  // order k >= 1: k + 2 states per cycle
-  int order() const { return k_; }
   // Holds x (the populations, any consistent layout), dropping the oldest beyond k + 2; true once
   // k + 2 states are held.
   bool add(const std::vector<double>& x);
   bool ready() const { return int(x_.size()) == k_ + 2; }
   // The extrapolated state (needs ready()); drops the held states (the next cycle starts afresh).
-  // gamma: the weights used; residual_ratio: |sum gamma_i u_i| / |u_{k}|, the extrapolated
+  // residual_ratio: |sum gamma_i u_i| / |u_{k}|, the extrapolated
   // generalized residual against the last window's change (1: nothing gained).
   std::vector<double> extrapolate();
-  const std::vector<double>& gamma() const { return gamma_; }
   double residual_ratio() const { return residual_ratio_; }
   void clear() { x_.clear(); }
   // The states held in this cycle (a checkpoint's share), and putting them back.
   const std::vector<std::vector<double>>& held() const { return x_; }
   void restore(std::vector<std::vector<double>> held);
-  std::size_t memory_bytes() const;
 
  private:
   int k_;

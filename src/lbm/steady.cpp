@@ -77,6 +77,10 @@ std::vector<V3> SteadyMonitor::with_offset(const std::vector<ObjectForce>& f) co
 void SteadyMonitor::start(const V3& velocity_sum, const std::vector<ObjectForce>& forces) {
   u_prev_ = velocity_sum;
   f_prev_ = with_offset(forces);
+  rebase();
+}
+
+void SteadyMonitor::rebase() {
   df_prev_.clear();
   du_prev_ = {};
   ratios_.fill(std::numeric_limits<double>::quiet_NaN());
@@ -204,12 +208,12 @@ bool SteadyExtrapolation::after_window(FlowSolver& s, SteadyMonitor& mon) {
   s.populations(state_);
   impl_->x.add(state_);  // holds the latest order + 2
   if (since_ == 1) {  // the first window after a jump: the monitor starts here
-    mon.start(s.moments().velocity_sum, s.object_forces({}));
+    mon.rebase();
     return false;
   }
   if (since_ < every_ || !impl_->x.ready()) return false;
-  const auto u0 = s.moments().velocity_sum;
-  const auto f0 = with_offsets(s.object_forces({}), o_.force_offset);
+  const auto u0 = mon.last_velocity_sum();
+  const auto f0 = mon.last_forces();
   state_ = impl_->x.extrapolate();
   last_ratio_ = impl_->x.residual_ratio();
   s.set_populations(state_, s.steps_done());

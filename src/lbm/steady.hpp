@@ -94,6 +94,11 @@ class SteadyMonitor {
   explicit SteadyMonitor(const SteadyOptions& o) : o_(o) {}
   // The state at the start (before the first window).
   void start(const std::array<double, 3>& velocity_sum, const std::vector<ObjectForce>& forces);
+  // Starts afresh from the state of the last update (the same as start() with that state's values).
+  void rebase();
+  // The last update's (or start's) velocity sum and forces, offsets included.
+  const std::array<double, 3>& last_velocity_sum() const { return u_prev_; }
+  const std::vector<std::array<double, 3>>& last_forces() const { return f_prev_; }
   // After a window: updates the report's residuals and estimates; true when the rule is met
   // (min_steps aside).
   bool update(const std::array<double, 3>& velocity_sum, const std::vector<ObjectForce>& forces);
