@@ -61,6 +61,7 @@ constexpr double kSteadyRatio = 0.1;
 // the band above (validation/steady_study.py).
 constexpr double kSafety = 2.0;
 constexpr double kJumpSafety = 4.0;  // see SteadyExtrapolation::jump_met
+double velocity_tolerance(const SteadyOptions& o) { return o.velocity_tolerance > 0 ? o.velocity_tolerance : o.tolerance; }
 std::vector<V3> with_offsets(const std::vector<ObjectForce>& f, const std::vector<V3>& offset) {
   std::vector<V3> out(f.size());
   for (std::size_t k = 0; k < f.size(); ++k) {
@@ -153,7 +154,7 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   f_prev_ = f;
   df_prev_ = std::move(df);
   if (o_.rule == StopRule::window) return r_.residual < o_.tolerance;
-  const double tol_u = o_.velocity_tolerance > 0 ? o_.velocity_tolerance : o_.tolerance;
+  const double tol_u = velocity_tolerance(o_);
   if (r_.geometric && kSafety * std::max(r_.total_force_error, r_.object_force_error) < o_.tolerance &&
       kSafety * r_.velocity_error < tol_u)
     return true;
@@ -225,7 +226,7 @@ bool SteadyExtrapolation::after_window(FlowSolver& s, SteadyMonitor& mon) {
   std::vector<V3> df(f1.size());
   for (std::size_t k = 0; k < f1.size(); ++k) df[k] = sub(f1[k], f0[k]);
   jump_ = relative_changes(f1, df, u1, sub(u1, u0));
-  const double tol_u = o_.velocity_tolerance > 0 ? o_.velocity_tolerance : o_.tolerance;
+  const double tol_u = velocity_tolerance(o_);
   jump_met_ = o_.rule == StopRule::extrapolated && kJumpSafety * std::max(jump_[0], jump_[1]) < o_.tolerance &&
               kJumpSafety * jump_[2] < tol_u;
   mon.start(u1, forces);
@@ -247,7 +248,7 @@ SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window
   out.target = o.tolerance;
   out.measure = r.residual;
   if (o.rule == StopRule::extrapolated && std::isfinite(r.error_estimate)) {
-    const double tol_u = o.velocity_tolerance > 0 ? o.velocity_tolerance : o.tolerance;
+    const double tol_u = velocity_tolerance(o);
     out.measure = kSafety * std::max(std::max(r.total_force_error, r.object_force_error), r.velocity_error * o.tolerance / tol_u);
   }
   out.decay_rate = r.decay_rate;
