@@ -15,7 +15,7 @@ geo=$(bash "$root/bench/geometry/ensure.sh" 96 1)
 reps=${BENCH_REPS:-3}
 threads=${OMP_NUM_THREADS:-$(nproc)}  # the LBM runs and the bandwidth kernel use the same threads
 median() { /usr/bin/python3 -c 'import sys,statistics; print(statistics.median(float(x) for x in sys.argv[1:]))' "$@"; }
-mlups() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["mlups"])' "$1"; }
+mlups() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["mlups_sweep"])' "$1"; }
 # A portable build (QS_NATIVE=OFF: no -march=native) beside the native one, timed in the same run
 # and interleaved with it, so the ratio is what the tuning buys on this machine. BENCH_PORTABLE=0
 # skips it.
@@ -39,6 +39,10 @@ declare -A vals
 # native: the default (simd) kernel; reference: the node-by-node kernel it replaced, same binary
 # (SchemeChoice::kernel via QS_LBM_KERNEL), so the ratio is the kernel's alone.
 variants="native:double native:float"
+# single: the native kernel on one thread. Its ratio to the 2-thread rate says what bounds the
+# kernel here: a sweep at the bandwidth limit gains little from a second core, one bound by its
+# instructions and load latencies gains 2x.
+[ "$threads" -gt 1 ] && variants="$variants single:double single:float"
 [ "${BENCH_REFERENCE:-1}" = 1 ] && variants="$variants reference:double reference:float"
 [ -n "$portable" ] && variants="$variants portable:double portable:float"
 rm -f "$out"/stream-*.json
@@ -47,8 +51,9 @@ for r in $(seq "$reps"); do
     b=${v%%:*}; prec=${v#*:}
     bin=$qs; [ "$b" = portable ] && bin=$portable
     kernel=""; [ "$b" = reference ] && kernel=reference
+    nt=$threads; [ "$b" = single ] && nt=1
     rm -f "$out/lbm-$b-$prec/result.json"
-    OMP_NUM_THREADS=$threads QS_LBM_KERNEL=$kernel "$bin" run "$root/bench/lbm.toml" --out "$out/lbm-$b-$prec" --quiet --overwrite \
+    OMP_NUM_THREADS=$nt QS_LBM_KERNEL=$kernel "$bin" run "$root/bench/lbm.toml" --out "$out/lbm-$b-$prec" --quiet --overwrite \
       --set lattice.precision=$prec 2>"$out/lbm-$b-$prec.log" || true
     if [ -f "$out/lbm-$b-$prec/result.json" ]; then
       vals[$v]="${vals[$v]:-} $(mlups "$out/lbm-$b-$prec/result.json")"
@@ -81,7 +86,8 @@ if [ "${BENCH_PALABOS:-1}" = 1 ]; then
 fi
 /usr/bin/python3 - "${res[native:double]}" "${res[native:float]}" "${res[palabos]:-}" "$out/lbm.json" \
   "${res[portable:double]:-}" "${res[portable:float]:-}" "${res[reference:double]:-}" "${res[reference:float]:-}" \
-  "$out/stream.json" "$out/traffic-double.json" "$out/traffic-float.json" <<'PY'
+  "$out/stream.json" "$out/traffic-double.json" "$out/traffic-float.json" \
+  "${res[single:double]:-}" "${res[single:float]:-}" "$threads" <<'PY'
 import json, sys
 d, f, path = float(sys.argv[1]), float(sys.argv[2]), sys.argv[4]
 r = {"quicksand_double_mlups": d, "quicksand_float_mlups": f, "ratio_float_over_double": f / d}
@@ -101,6 +107,12 @@ if sys.argv[7] and sys.argv[8]:
     r.update(reference_kernel_double_mlups=rd, reference_kernel_float_mlups=rf,
              ratio_kernel_over_reference_double=d / rd, ratio_kernel_over_reference_float=f / rf)
     line += f"\nreference kernel (node by node, same binary): double {rd:.2f}, float {rf:.2f}; kernel/reference = {d/rd:.2f} (double), {f/rf:.2f} (float)"
+if sys.argv[12] and sys.argv[13]:
+    sd, sf, nt = float(sys.argv[12]), float(sys.argv[13]), int(sys.argv[14])
+    r.update(single_thread_double_mlups=sd, single_thread_float_mlups=sf,
+             thread_scaling_double=d / sd, thread_scaling_float=f / sf)
+    line += (f"\none thread: double {sd:.2f}, float {sf:.2f}; {nt} threads / 1 = {d/sd:.2f} (double), {f/sf:.2f} (float)"
+             f" ({nt:.0f} at a compute or latency bound, near 1 at the bandwidth limit)")
 # The roofline: bandwidth / bytes per update, both counted as real traffic. The sweep reads one
 # lattice and writes the other with streaming stores, so its bandwidth is that of the copy with
 # streaming stores (the same two streams, 16 B per element really moved); without streaming

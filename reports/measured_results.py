@@ -97,7 +97,13 @@ def bench_section(root, rel):
             ("Palabos, 2 ranks", "palabos_mlups"), ("quicksand / Palabos", "ratio_quicksand_over_palabos"),
             ("float / double", "ratio_float_over_double"), ("bytes per update, double", "bytes_per_update_double"),
             ("machine bandwidth, copy (GB/s)", "bandwidth_copy_gbs"),
-            ("share of the bandwidth roofline, double", "roofline_fraction_double")]
+            ("machine bandwidth, streaming-store copy (GB/s)", "bandwidth_copy_streaming_stores_gbs"),
+            ("share of the bandwidth roofline, double", "roofline_fraction_double"),
+            ("share of the bandwidth roofline, float", "roofline_fraction_float"),
+            ("quicksand, double, one thread", "single_thread_double_mlups"),
+            ("2 threads / 1, double (2: not bandwidth-bound)", "thread_scaling_double"),
+            ("quicksand, float, one thread", "single_thread_float_mlups"),
+            ("2 threads / 1, float", "thread_scaling_float")]
     return "\n".join([
         "## Speed",
         "",

@@ -279,7 +279,10 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   j["pressure_drop_lu"] = dp_lu;
   j["pressure_drop"] = units.pressure_to_si(dp_lu);
   j["body_force_lu"] = fz == lbm::Face::pressure ? 0.0 : G_lu;
+  // Fluid-node updates per second: of the whole solve (monitor, extrapolation and set-up included),
+  // and of the sweeps alone (the kernel's rate, what make bench compares).
   j["mlups"] = double(topo.size()) * double(rep.steps) / t_solve / 1e6;
+  j["mlups_sweep"] = rep.sweep_seconds > 0 ? double(topo.size()) * double(rep.steps_run) / rep.sweep_seconds / 1e6 : 0.0;
   j["fluid_nodes"] = topo.size();
   j["lattice"] = {{"accuracy", sc.lattice.accuracy.name}, {"collision", schemes.collision}, {"tau", cp.tau}, {"magic", cp.magic},
                   {"solid_boundary", schemes.solid}, {"pressure_boundary", schemes.pressure},

@@ -1,6 +1,7 @@
 #include "lbm/steady.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -312,9 +313,12 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     c.extrapolation_windows = ex.windows_since();
     return c;
   };
+  double sweep_s = 0;  // in step() only: the kernel's rate apart from the monitor and the extrapolation
   while (done < o.max_steps) {
     const long n = std::min(window, o.max_steps - done);
+    const auto t0 = std::chrono::steady_clock::now();
     s.step(n);
+    sweep_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     done += n;
     const Health h = s.health();
     if (!h.ok) {
@@ -367,6 +371,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   r.window = window;
   r.steps = s.steps_done();
   r.steps_run = s.steps_done() - entry_steps;
+  r.sweep_seconds = sweep_s;
   r.resumed_at = hooks.resume ? hooks.resume->solver_steps : 0;
   return r;
 }

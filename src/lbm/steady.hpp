@@ -66,6 +66,7 @@ struct SteadyReport {
   long steps = 0;
   long steps_run = 0;   // sweeps this call made: steps less those of a resumed checkpoint
   long resumed_at = 0;  // the solver's step count at the checkpoint resumed from; 0 when not resumed
+  double sweep_seconds = 0;  // wall time of this call's steps_run sweeps alone (no monitor, no extrapolation)
   bool converged = false;
   int extrapolations = 0;  // state extrapolations applied (SteadyOptions::extrapolation_order)
   // How the extrapolated rule was met: by the monitor's decay estimate, or by an extrapolation's

@@ -142,7 +142,9 @@ void check_lattice_case(bool periodic, double tau, int extrapolation = 0) {
     o.extrapolation_order = extrapolation;
     const auto rep = run_to_steady(*s, o);
     ASSERT_TRUE(rep.converged);
-    if (extrapolation > 0) EXPECT_GT(rep.extrapolations, 0);
+    if (extrapolation > 0) {
+      EXPECT_GT(rep.extrapolations, 0);
+    }
     const auto d = distance(s->object_forces({}), s->moments().velocity_sum, t);
     const double worst = std::max({d[0], d[1], d[2]});
     EXPECT_LT(worst, tol) << (periodic ? "periodic" : "column") << " tau " << tau << " tol " << tol << ": stopped at "
