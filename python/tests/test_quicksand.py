@@ -44,7 +44,7 @@ import quicksand  # noqa: E402
 # Fields that measure the run, not its result, the build's commit (test_version_matches_cli
 # checks that the module and the command line come from the same one) and the command (a
 # Python call here, a command line there).
-TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups", "commit", "command"}
+TIMING_KEYS = {"wall_time_s", "peak_memory_mib", "mlups", "mlups_sweep", "commit", "command"}
 
 
 def scene_path(rel: str) -> str:

@@ -12,7 +12,7 @@ namespace qs::app {
 
 namespace {
 
-constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '3'};  // 002: deposition_converged; 003: extrapolation
+constexpr char kMagic[8] = {'Q', 'S', 'C', 'H', 'K', '0', '0', '4'};  // 002: deposition_converged; 003: extrapolation; 004: settled_decay
 
 // Raw native-endian values: a checkpoint is resumed by the same build on the same machine.
 struct Out {
@@ -127,6 +127,7 @@ void write_checkpoint(const std::filesystem::path& out_dir, const QuickCheckpoin
       o.pod(m.windows);
       o.pod(r.extrapolations);
       o.pod(r.extrapolation_windows);
+      o.pod(r.settled_decay);
       o.pod(std::uint64_t(r.extrapolation_states.size()));
       for (const auto& x : r.extrapolation_states) o.vec(x);
     }
@@ -171,6 +172,7 @@ QuickCheckpoint read_checkpoint(const std::filesystem::path& out_dir) {
     m.windows = in.pod<int>();
     r.extrapolations = in.pod<int>();
     r.extrapolation_windows = in.pod<int>();
+    r.settled_decay = in.pod<double>();
     const auto held = in.pod<std::uint64_t>();
     if (held > 9) throw InputError(fmt::format("{}: corrupt checkpoint ({} extrapolation states)", path.string(), held));
     for (std::uint64_t i = 0; i < held; ++i) r.extrapolation_states.push_back(in.vec<double>());

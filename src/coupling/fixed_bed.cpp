@@ -116,12 +116,16 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
   s.gradient_lu = units_.force_density_to_lu(gradient);
   s.sample_length = (spec_.slab_hi - spec_.slab_lo) * g.dx;
   s.pressure_drop = gradient * s.sample_length;
+  const bool warm = last_gradient_ != 0 && gradient != 0;  // set_gradient scales the last solution
   set_gradient(gradient);
   const long start = solver_->steps_done();
   // The stop rule measures the grain forces as reported, momentum exchange + G V_i.
   lbm::SteadyOptions so = spec_.steady;
   so.force_offset.assign(spec_.spheres.size(), {0, 0, 0});
   for (std::size_t i = 0; i < spec_.spheres.size(); ++i) so.force_offset[i][2] = s.gradient_lu * volume_lu_[i];
+  // A warm start (the last solution scaled) judges its distance from its first window with the
+  // decay measured by the earlier solve of this lattice.
+  if (warm) so.known_decay = decay_;
   auto rep = lbm::run_to_steady(*solver_, so, [&](long step, const lbm::SteadyOutlook& o, const lbm::Health& h) {
     const bool extrapolated = so.rule == lbm::StopRule::extrapolated;
     progress.tick(stage,
@@ -131,6 +135,7 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
                   "    lbm step {:>7}  residual {:.2e}  {} {:.2e}  max|u| {:.2e} lu", step - start, o.residual,
                   extrapolated ? "distance" : "residual", o.measure, h.u_max);
   }, hooks);
+  if (std::isfinite(rep.settled_decay)) decay_ = rep.settled_decay;
   s.steps = rep.steps - start;
   s.converged = rep.converged;
   s.residual = rep.residual;

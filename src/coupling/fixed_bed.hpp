@@ -12,6 +12,7 @@
 // sees only the lattice pressure.
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -110,6 +111,9 @@ class FixedBed {
   std::vector<double> volume_lu_;  // solid cells per sphere
   double last_gradient_ = 0;       // Pa/m of the state the solver holds
   double gradient_lu_ = 0;         // its force density, lattice units
+  // The settled decay per window of the last solve that saw one (lbm::SteadyOptions::known_decay
+  // of the next: the same lattice and window), NaN before.
+  double decay_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace qs::coupling

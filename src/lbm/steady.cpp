@@ -133,10 +133,17 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   const double qmax = std::max({ratios_[0], ratios_[1], ratios_[2]});
   const double qmin = std::min({ratios_[0], ratios_[1], ratios_[2]});
   const bool seen = !std::isnan(ratios_[0]) && !std::isnan(ratios_[1]) && !std::isnan(ratios_[2]);
-  const double r = seen ? qmax : (!std::isnan(ratios_[1]) && !std::isnan(q) ? std::max(ratios_[1], q)
+  double r = seen ? qmax : (!std::isnan(ratios_[1]) && !std::isnan(q) ? std::max(ratios_[1], q)
                                                                             : std::numeric_limits<double>::quiet_NaN());
   r_.geometric = seen && r < 1 && qmax - qmin <= kSteadyRatio * (1 - r);
   r_.decay_rate = r;
+  if (o_.known_decay > 0 && o_.known_decay < 1) {  // a bound from an earlier solve of this lattice
+    double rk = o_.known_decay;
+    for (double x : ratios_)
+      if (!std::isnan(x)) rk = std::max(rk, x);
+    r_.decay_rate = r = rk;
+    r_.geometric = r < 1;
+  }
   tail_ = (!std::isnan(r) && r < 1) ? r / (1 - r) : std::numeric_limits<double>::infinity();
 
   const auto [c_total, c_object, c_velocity] = relative_changes(f, df, u, du);
@@ -292,11 +299,13 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   SteadyExtrapolation ex(o);
   bool jump_met = false;
   SteadyReport last_window;  // the monitor's report of the last window, before any jump restarted it
+  double settled = std::numeric_limits<double>::quiet_NaN();  // SteadyReport::settled_decay
   if (hooks.resume) {
     s.set_populations(hooks.resume->populations, hooks.resume->solver_steps);
     mon.restore(hooks.resume->monitor);
     done = hooks.resume->done;
     ex.restore(hooks.resume->extrapolation_states, hooks.resume->extrapolations, hooks.resume->extrapolation_windows);
+    settled = hooks.resume->settled_decay;
   } else {
     mon.start(s.moments().velocity_sum, s.object_forces({}));
     ex.start(s);
@@ -311,6 +320,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     c.extrapolation_states = ex.held();
     c.extrapolations = ex.applied();
     c.extrapolation_windows = ex.windows_since();
+    c.settled_decay = settled;
     return c;
   };
   double sweep_s = 0;  // in step() only: the kernel's rate apart from the monitor and the extrapolation
@@ -331,6 +341,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
     const SteadyReport seen = mon.report();  // this window's, before an extrapolation restarts the monitor
     last_window = seen;
+    if (seen.geometric) settled = seen.decay_rate;
     bool jumped = false;
     if (!(done >= o.min_steps && met) && done < o.max_steps) jumped = ex.after_window(s, mon);
     if (jumped && ex.jump_met() && done >= o.min_steps) {
@@ -372,6 +383,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   r.steps = s.steps_done();
   r.steps_run = s.steps_done() - entry_steps;
   r.sweep_seconds = sweep_s;
+  r.settled_decay = settled;
   r.resumed_at = hooks.resume ? hooks.resume->solver_steps : 0;
   return r;
 }

@@ -60,6 +60,12 @@ struct SteadyOptions {
   // Windows per cycle (0: order + 2). The window right after a jump is left out of both the
   // extrapolation and the monitor: the jump's fast transients would spoil the decay ratios.
   int extrapolation_every = 0;
+  // An upper bound of the decay per window already measured on this lattice with this window (the
+  // settled_decay of an earlier solve of the same geometry); NaN: none. Every mode decays at most
+  // this fast, so a warm-started solve (the last solution scaled: FixedBed) can judge its distance
+  // to the steady state from its first window, with r = max(known_decay, the ratios seen) instead
+  // of waiting three windows for its own ratios to agree.
+  double known_decay = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SteadyReport {
@@ -81,6 +87,9 @@ struct SteadyReport {
   // Infinite while no decay has been seen (fewer than three windows, or r >= 1).
   long window = 0;
   bool geometric = false;  // the decay ratio has settled (see the extrapolated rule)
+  // The last settled decay per window of the plain iteration (over every window of the solve,
+  // extrapolations included): what a later solve of the same lattice may take as known_decay.
+  double settled_decay = std::numeric_limits<double>::quiet_NaN();
   double decay_rate = std::numeric_limits<double>::quiet_NaN();
   double error_estimate = std::numeric_limits<double>::infinity();
   double total_force_error = std::numeric_limits<double>::infinity();
@@ -193,6 +202,7 @@ struct SteadyCheckpoint {
   // The extrapolation's window-end states held so far in its cycle, and the cycles applied.
   std::vector<std::vector<double>> extrapolation_states;
   int extrapolations = 0, extrapolation_windows = 0;
+  double settled_decay = std::numeric_limits<double>::quiet_NaN();  // SteadyReport::settled_decay so far
 };
 // Called after every window with the state to save (cheap to ignore: taken only when asked for
 // through `wanted`), and once more when Interrupted unwinds the solve, with forced = true.

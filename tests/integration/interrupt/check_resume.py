@@ -2,7 +2,7 @@
 """Issue 17: a quick condition stopped by SIGTERM in its LBM reference solve and resumed with
 --resume gives the same result.json figures as a run straight through, bit for bit (every number
 but the wall times). The solve is made long enough to be caught mid-way (flow.tolerance = 1e-7, 10 nodes per d_min); it
-resumes with the extrapolation's held states (checkpoint format 003).
+resumes with the extrapolation's held states and the settled decay (checkpoint format 004).
 usage: check_resume.py QUICKSAND OUT_DIR"""
 import json
 import pathlib

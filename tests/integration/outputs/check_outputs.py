@@ -28,7 +28,7 @@ shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
 ENV = dict(os.environ, OMP_NUM_THREADS="2")
 # What measures the run rather than its result, and what says where it came from.
-PROVENANCE = {"scene", "command", "wall_time_s", "stages", "mlups", "peak_memory_mib"}
+PROVENANCE = {"scene", "command", "wall_time_s", "stages", "mlups", "mlups_sweep", "peak_memory_mib"}
 failures = []
 
 

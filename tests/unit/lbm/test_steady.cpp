@@ -88,6 +88,53 @@ TEST(SteadyMonitor, SyntheticTwoModeDecayIsBounded) {
   }
 }
 
+// A warm start (FixedBed: the last solution scaled) given the decay of an earlier solve of the
+// same lattice (known_decay): it stops from its first windows, with the true distance still below
+// the tolerance; without the known decay the same run waits for three agreeing ratios. A
+// known_decay below the true one (a wrong bound: the planted defect) lets it stop too early.
+TEST(SteadyMonitor, KnownDecayJudgesAWarmStartFromItsFirstWindow) {
+  const double r = 0.9, tol = 1e-4;
+  const std::vector<V3> inf{{0, 0, 1.0}, {0, 0, 2.0}};
+  const V3 u_inf{0, 0, 5.0};
+  double e0 = 0;  // the start's distance: the nonlinear correction a scaled state lacks
+  auto state = [&](int n, std::vector<ObjectForce>& f, V3& u) {
+    f.assign(2, {});
+    const double e = e0 * std::pow(r, n);
+    f[0].force = {0, 0, inf[0][2] * (1 + e)};
+    f[1].force = {0, 0, inf[1][2] * (1 - e)};
+    u = {0, 0, u_inf[2] * (1 + e)};
+  };
+  auto run = [&](double known, double& true_distance) {
+    SteadyOptions o;
+    o.rule = StopRule::extrapolated;
+    o.tolerance = tol;
+    o.known_decay = known;
+    SteadyMonitor m(o);
+    std::vector<ObjectForce> f;
+    V3 u;
+    state(0, f, u);
+    m.start(u, f);
+    int n = 1;
+    for (; n < 400; ++n) {
+      state(n, f, u);
+      if (m.update(u, f)) break;
+    }
+    const auto d = distance(f, u, Truth{inf, u_inf});
+    true_distance = std::max({d[0], d[1], d[2]});
+    return n;
+  };
+  double d_known = 0, d_plain = 0, d_wrong = 0;
+  e0 = 0.3 * tol;  // a warm start already near the tolerance
+  const int n_known = run(r, d_known), n_plain = run(std::nan(""), d_plain);
+  e0 = 1.5 * tol;
+  const int n_wrong = run(0.3, d_wrong);
+  EXPECT_LT(d_known, tol);
+  EXPECT_LT(d_plain, tol);
+  EXPECT_EQ(n_known, 1);
+  EXPECT_GE(n_plain, 4) << "three ratios need four windows";
+  EXPECT_GT(d_wrong, 0.5 * tol) << "a known_decay below the true decay should stop too early (" << n_wrong << " windows)";
+}
+
 // A column of four spheres (cubes of voxels) in a 10 x 10 x 40 box between Zou-He faces, or one
 // sphere in a periodic 14^3 cell under a body force.
 std::unique_ptr<Topology> column(bool periodic) {
