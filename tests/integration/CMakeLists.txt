@@ -44,3 +44,7 @@ qs_test_timeout(paraview_files 600)
 add_test(NAME progress_log_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/progress/check_log_json.py
          $<TARGET_FILE:quicksand> ${CMAKE_CURRENT_BINARY_DIR}/progress)
 qs_test_timeout(progress_log_json 300)
+# Issue 14: float storage against double on a quick condition, within the stop rule's tolerance.
+add_test(NAME precision_float_vs_double
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/precision/check_float.py $<TARGET_FILE:quicksand>)
+qs_test_timeout(precision_float_vs_double 300)
