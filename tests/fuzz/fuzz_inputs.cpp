@@ -29,9 +29,12 @@ const qs::scene::SchemeNames& names() {
     qs::scene::SchemeNames s{qs::lbm::names(qs::lbm::infos(qs::lbm::Collisions{})),
                              qs::lbm::names(qs::lbm::infos(qs::lbm::SolidBoundaries{})),
                              qs::lbm::names(qs::lbm::infos(qs::lbm::PressureBoundaries{})),
+                             {},
                              {}};
-    for (const auto& i : qs::lbm::all_schemes())
+    for (const auto& i : qs::lbm::all_schemes()) {
       if (i.tau_free_steady) s.tau_free_steady.emplace_back(i.name);
+      if (!i.conserves_mass) s.leaking.emplace_back(i.name);
+    }
     return s;
   }();
   return n;
