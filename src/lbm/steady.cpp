@@ -134,7 +134,7 @@ bool SteadyMonitor::update(const V3& u, const std::vector<ObjectForce>& forces) 
   const double qmin = std::min({ratios_[0], ratios_[1], ratios_[2]});
   const bool seen = !std::isnan(ratios_[0]) && !std::isnan(ratios_[1]) && !std::isnan(ratios_[2]);
   double r = seen ? qmax : (!std::isnan(ratios_[1]) && !std::isnan(q) ? std::max(ratios_[1], q)
-                                                                            : std::numeric_limits<double>::quiet_NaN());
+                                                                      : std::numeric_limits<double>::quiet_NaN());
   r_.geometric = seen && r < 1 && qmax - qmin <= kSteadyRatio * (1 - r);
   r_.decay_rate = r;
   if (o_.known_decay > 0 && o_.known_decay < 1) {  // a bound from an earlier solve of this lattice
