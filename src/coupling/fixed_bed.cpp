@@ -90,7 +90,7 @@ double FixedBed::lattice_porosity(double z0, double z1) const {
 double FixedBed::set_gradient(double gradient) {
   const double g_lu = units_.force_density_to_lu(gradient);
   // Warm start: Stokes flow is linear in the drive, so the last solution scaled is nearly steady.
-  if (last_gradient_ != 0 && gradient != 0) solver_->scale_deviation(gradient / last_gradient_);
+  if (warm_start(gradient)) solver_->scale_deviation(gradient / last_gradient_);
   last_gradient_ = gradient;
   gradient_lu_ = g_lu;
   solver_->set_body_force({0, 0, g_lu});
@@ -116,7 +116,7 @@ FixedBedSolution FixedBed::solve(double gradient, Progress& progress, const lbm:
   s.gradient_lu = units_.force_density_to_lu(gradient);
   s.sample_length = (spec_.slab_hi - spec_.slab_lo) * g.dx;
   s.pressure_drop = gradient * s.sample_length;
-  const bool warm = last_gradient_ != 0 && gradient != 0;  // set_gradient scales the last solution
+  const bool warm = warm_start(gradient);
   set_gradient(gradient);
   const long start = solver_->steps_done();
   // The stop rule measures the grain forces as reported, momentum exchange + G V_i.

@@ -93,6 +93,8 @@ class FixedBed {
   // the drive (returns G in lattice units); grain_forces_lu is the per-grain force of solve(),
   // momentum exchange + G V_i e_z, in lattice units.
   double set_gradient(double gradient);
+  // Whether set_gradient(gradient) starts from the state held, scaled (a solution is held).
+  bool warm_start(double gradient) const { return last_gradient_ != 0 && gradient != 0; }
   std::vector<std::array<double, 3>> grain_forces_lu() const;
   lbm::FlowSolver& solver() { return *solver_; }
   // The state held, in SI (coupling/fields.hpp); the pressure is that of the pressure-driven

@@ -54,7 +54,10 @@ with tempfile.TemporaryDirectory() as tmp:
     jf, ff = run(Path(tmp) / "f", "float", extra)
     if jf["precision"] != "float" or jd["precision"] != "double":
         sys.exit("FAIL the runs did not use the precisions asked for")
-    tol = max(jd["reference_flow"]["steady_estimate"]["tolerance"], jf["reference_flow"]["steady_estimate"]["tolerance"])
+    for name, j in (("double", jd), ("float", jf)):
+        if not j["reference_flow"]["converged"]:
+            failures += 1
+            print(f"FAIL the {name} reference flow did not converge")
     tol_d = jd["reference_flow"]["steady_estimate"]["tolerance"]
     bound = 2 * tol_d + ROUND_OFF  # from the double run's stop rule: what the float run must match
     mean = sum(abs(x) for x in fd) / len(fd)
@@ -62,6 +65,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check("permeability", abs(jf["reference_flow"]["permeability"] / jd["reference_flow"]["permeability"] - 1), bound)
     for k in ("critical_gradient", "critical_gradient_terzaghi", "critical_gradient_force_balance"):
         check(k, abs(jf[k] / jd[k] - 1), bound)
-    print(f"stop tolerance {tol_d:g} (float run {tol:g}); bound 2 tol + {ROUND_OFF:g}")
+    print(f"stop tolerance {tol_d:g} (float run {jf['reference_flow']['steady_estimate']['tolerance']:g}); "
+          f"bound 2 tol + {ROUND_OFF:g}")
 print(f"{failures} failed")
 sys.exit(1 if failures else 0)
