@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """The critical gradient over an ensemble of packings (validation/quick_ensemble.py's CSV): the
-slice-line intersection against the classical value per packing, one marker per sample.top (where
-the sample is taken to end), the +-1 % band shaded and each definition's mean dashed.
+slice-line intersection against the classical value per packing, one colour per sample.top (where
+the sample is taken to end), read in the mean gradient (circles) and, where the CSV has them, in
+the bulk band's own gradient (triangles) and as Terzaghi's bottom-slice zero crossing (squares);
+the +-1 % band shaded and each series' mean dashed.
 
     fig_ensemble.py --validation validation/out --out reports/out
 """
@@ -13,7 +15,11 @@ from qsreport import load, style
 from qsreport.html import Section
 
 REQUIRED = ("seed", "sample_top", "intersection_vs_classical")
-LABEL = {"mean_surface": "dL = mean free surface", "highest_grain": "dL = top of the highest grain"}
+LABEL = {"bulk_equivalent": "dL = bulk equivalent", "mean_surface": "dL = mean free surface",
+         "highest_grain": "dL = top of the highest grain"}
+# (column, marker, what it is): the intersection in the mean gradient, then the optional series.
+SERIES = (("intersection_vs_classical", "o", "intersection"), ("band_vs_classical", "^", "intersection in the band's gradient"),
+          ("terzaghi_vs_classical", "s", "bottom slice (Terzaghi)"))
 
 
 def draw(validation_dir, out_dir, title_suffix="", stem="quick_ensemble"):
@@ -34,22 +40,26 @@ def draw(validation_dir, out_dir, title_suffix="", stem="quick_ensemble"):
     for k, top in enumerate(tops):
         m = t["sample_top"] == top
         xs = [int(s) for s in t["seed"][m]]
-        ys = [100 * float(e) for e in t["intersection_vs_classical"][m]]
-        mean = statistics.mean(ys)
-        sd = statistics.stdev(ys) if len(ys) > 1 else 0.0
-        ax.plot(xs, ys, "o", color=style.color(k), label=f"{LABEL.get(top, top)} (mean {mean:+.2f} %)")
-        ax.axhline(mean, color=style.color(k), ls="--", lw=0.9)
-        rows.append([top, len(ys), mean, sd, min(ys), max(ys)])
+        for col, marker, what in SERIES:
+            if col not in t:
+                continue
+            ys = [100 * float(e) for e in t[col][m]]
+            mean = statistics.mean(ys)
+            sd = statistics.stdev(ys) if len(ys) > 1 else 0.0
+            ls = "--" if marker == "o" else ":"
+            ax.plot(xs, ys, marker, color=style.color(k), label=f"{LABEL.get(top, top)}: {what} (mean {mean:+.2f} %)")
+            ax.axhline(mean, color=style.color(k), ls=ls, lw=0.9)
+            rows.append([top, what, len(ys), mean, sd, sd / len(ys) ** 0.5, min(ys), max(ys)])
     ax.set_xticks(seeds)
     ax.set_xlabel("packing (grains.seed)")
-    ax.set_ylabel("intersection / classical $i_c$ - 1 (%)")
+    ax.set_ylabel("detector / classical $i_c$ - 1 (%)")
     ax.set_title("Critical gradient over packings" + title_suffix)
     ax.legend(loc="best", fontsize=8)
     png = style.save(fig, Path(out_dir) / f"{stem}.png")
     sec.figures.append((png, "The slice-line intersection against Terzaghi's classical i_c, one deposited "
                              "packing per seed: the systematic offset depends on where dL ends, the spread "
                              "is the sample-to-sample scatter."))
-    sec.tables.append(("intersection / classical - 1 (%)", ["sample.top", "packings", "mean", "sd", "min", "max"], rows))
+    sec.tables.append(("detector / classical - 1 (%)", ["sample.top", "detector", "packings", "mean", "sd", "SE", "min", "max"], rows))
     return sec
 
 

@@ -4,6 +4,7 @@ run wrote, and the case's `args` table; it returns a float (a metric) or (value,
 reference). Adding one = a function here plus its name in a case.toml.
 """
 import csv
+import hashlib
 import math
 from pathlib import Path
 
@@ -376,8 +377,61 @@ def quick_condition_checks(result, run_dir, args):
     if "tol_classical" in args:  # the paper's comparison: the classical value with the lattice porosity
         checks.append(_chk("intersection vs classical i_c (lattice n)", result["critical_gradient"],
                            result["critical_gradient_analytic"], float(args["tol_classical"]), args.get("classical_why", "")))
+    if "ensemble" in args:
+        c, n = ensemble_checks(result, args)
+        checks += c
+        notes += n
     checks += homogeneous_sample_checks(result, forces, args)
     return _gate(run_dir, "quick_condition_checks", checks, notes)
+
+
+# The detectors held to the classical value with a bound from an ensemble of packings: (column of
+# validation/quick_ensemble.py's CSV, label, the value and the classical value it is read against).
+ENSEMBLE_DETECTORS = (
+    ("band_vs_classical", "intersection in the bulk band's own gradient vs the band's classical i_c",
+     lambda r: (r["bulk_band"]["critical_gradient_local"], r["bulk_band"]["critical_gradient_analytic"])),
+    ("terzaghi_vs_classical", "bottom slice's zero crossing (Terzaghi) vs classical i_c",
+     lambda r: (r["critical_gradient_terzaghi"], r["critical_gradient_analytic"])),
+)
+
+
+def ensemble_checks(result, args):
+    """Terzaghi's classical value against one packing, with the scatter of a sample of this size:
+    the stored ensemble (args.ensemble, quick_ensemble.py's CSV of deposited packings at this scene's
+    size and resolution; '#' lines name its command) gives each detector's relative difference over
+    packings; a correct solver's packing lies within ensemble_sigmas standard deviations of the
+    classical value, provided the ensemble's mean is itself within two standard errors of it (else
+    the offset is systematic: reported as such, and gated at |mean| + k sd). The intersection in the
+    mean gradient is reported: it reads the bulk, which carries more than its share of the drop."""
+    path = _path(args["ensemble"])
+    prov = path.parent / "provenance.json"
+    want = json.loads(prov.read_text()).get("outputs", {}).get(path.name, {}).get("sha256") if prov.exists() else None
+    if want is None:
+        raise RuntimeError(f"{path}: no sha256 in a provenance.json beside it (quick_ensemble.py --store writes both)")
+    got = hashlib.sha256(path.read_bytes()).hexdigest()
+    if got != want:
+        raise RuntimeError(f"{path}: sha256 {got[:12]}... differs from its provenance.json's {want[:12]}...")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    k = float(args.get("ensemble_sigmas", 3.0))
+    checks, notes = [], []
+    for col, label, pick in ENSEMBLE_DETECTORS:
+        e = [float(r[col]) for r in rows if r.get(col) not in (None, "")]
+        if len(e) < 3:
+            raise ValueError(f"{path}: {len(e)} packings with {col}; an ensemble bound needs 3 or more")
+        mean = sum(e) / len(e)
+        sd = math.sqrt(sum((x - mean) ** 2 for x in e) / (len(e) - 1))
+        se = sd / math.sqrt(len(e))
+        systematic = abs(mean) > 2 * se
+        tol = k * sd + (abs(mean) if systematic else 0.0)
+        value, reference = pick(result)
+        why = (f"{k:g} sd of {len(e)} packings ({path.name}: mean {100 * mean:+.2f} %, sd {100 * sd:.2f} %, "
+               f"SE {100 * se:.2f} %)" + (f"; the mean is {abs(mean) / se:.1f} SE off zero: a systematic offset, "
+                                          "added to the bound" if systematic else "; the mean is within 2 SE of zero"))
+        checks.append(_chk(label, value, reference, tol, why))
+    notes.append(f"intersection in the mean gradient vs classical: {result['critical_gradient'] / result['critical_gradient_analytic'] - 1:+.4f} "
+                 f"(the bulk band's gradient is {result['bulk_band']['gradient_ratio']:.4f} x the mean)")
+    return checks, notes
 
 
 def homogeneous_sample_checks(result, forces, args):
@@ -388,11 +442,17 @@ def homogeneous_sample_checks(result, forces, args):
       tol_slice_classical: each used slice's zero crossing against the classical i_c (lattice n);
       tol_detectors: the three detectors (intersection, zero-crossing mean, motion) against each
         other, max/min - 1;
+      end_layer_slice: the top used slice (the column's end layer) is left out of the two above;
       bulk_layers (tol_bulk_uniform): the grains whose centres lie more than one diameter from the
         floor and the top carry the same seepage force per unit weight, max/min - 1."""
     checks = []
     fits = [f for f in result["slice_fits"] if f["used"]]
     ic = result["critical_gradient_analytic"]
+    # end_layer_slice: the top used slice's overburden is mostly the column's end layer, whose grains
+    # carry less seepage force than the bulk's (open pores above them): it is held to the
+    # effective-stress prediction from the actual forces (quick_condition_checks), not to the
+    # homogeneous sample's classical value.
+    bulk_fits = fits[:-1] if args.get("end_layer_slice") and len(fits) > 2 else fits
     if "tol_profile" in args:
         dl = result["sample_length"]
         z0 = 0.5 * (fits[0]["z_min"] + fits[0]["z_max"])
@@ -402,11 +462,12 @@ def homogeneous_sample_checks(result, forces, args):
                                f["intercept"], (dl - zm) / (dl - z0), float(args["tol_profile"]),
                                args.get("profile_why", "uniform sample: stress linear in depth"), relative=False))
     if "tol_slice_classical" in args:
-        for f in fits:
+        for f in bulk_fits:
             checks.append(_chk(f"slice {f['slice']} zero crossing vs classical i_c (lattice n)", f["zero_crossing"], ic,
                                float(args["tol_slice_classical"]), args.get("slice_classical_why", "")))
     if "tol_detectors" in args:
-        det = [result["critical_gradient"], result["critical_gradient_zero_crossing"], result["critical_gradient_motion"]]
+        zero = sum(f["zero_crossing"] for f in bulk_fits) / len(bulk_fits)  # the zero-crossing mean over them
+        det = [result["critical_gradient"], zero, result["critical_gradient_motion"]]
         if None in det:  # null motion: the ramp never reached onset, so the detectors cannot agree
             checks.append(_chk("detectors (intersection, zero crossing, motion): max/min (motion null: no onset "
                                "up to gradient.max)", float("inf"), 1.0, float(args["tol_detectors"]),
@@ -421,3 +482,86 @@ def homogeneous_sample_checks(result, forces, args):
         checks.append(_chk(f"bulk grains' seepage force per weight, max/min over {len(ratio)}", max(ratio), min(ratio),
                            float(args["tol_bulk_uniform"]), args.get("bulk_uniform_why", "")))
     return checks
+
+
+# --- per-grain forces on a small packing vs OpenFOAM (reference_cases/openfoam/packing_forces) -
+
+def openfoam_grain_forces(result, run_dir, args):
+    """quicksand's per-grain force vectors on the shrunk 24-grain packing against OpenFOAM's
+    snappyHexMesh + simpleFoam forces extrapolated to the zero-spacing limit (forces.csv there,
+    every force over dp A). Checks:
+      geometry: quicksand's grains (forces.csv ids, centres, diameters) are the reference's;
+      (a) rms over grains of |f_qs - f_OF,inf| / mean |f_OF,inf| <= u_OF + e_qs(N): OpenFOAM's
+          stored per-grain uncertainty (rms of max(GCI, last change), its summary.json) plus quicksand's own
+          discretization error at its N nodes per d_min, e_qs(N) = C N^-p (args.rms_model: a fit
+          of quicksand's measured distance to its own Richardson limit, see case.toml);
+      (b) each z-slice's sum of F_z (grains by centre, the reference's slices) relative to
+          OpenFOAM's: <= the slice's stored uncertainty / |S| + C_s N^-p_s (args.slice_model);
+      (c) force balance sum F_z = dp A: quicksand (result.force_balance_error) and OpenFOAM at
+          every stored resolution."""
+    d = _path(args.get("dir", "reference_cases/openfoam/packing_forces"))
+    ref = json.loads((d / "summary.json").read_text())
+    of = _rows(d / "forces.csv")
+    qs = _rows(Path(run_dir) / "forces.csv")
+    lx, ly = (float(v) for v in result["geometry"]["box"][:2])
+    dpa = float(result["pressure_drop"]) * lx * ly
+    n_qs = float(result["geometry"]["nodes_per_d_min"])
+    checks = []
+    # the comparison means nothing on another packing: same ids, centres and diameters (to the
+    # CSVs' printed digits, 1e-12 m) before any force is compared
+    same = len(qs) == len(of) and all(int(float(a["id"])) == int(b["id"]) for a, b in zip(qs, of))
+    dev = max((abs(float(a[c]) - float(b[c])) for a, b in zip(qs, of) for c in "xyzd"), default=1.0) if same else 1.0
+    checks.append(_chk("geometry: max |quicksand - reference| over grain centres and diameters (m)", dev, 0.0,
+                       1e-12, "identical packing file (spheres.csv of the reference case), printed to 1e-12 m",
+                       relative=False))
+    f_of = [[float(r[f"f{c}_inf"]) for c in "xyz"] for r in of]
+    f_qs = [[float(r[f"f{c}"]) / dpa for c in "xyz"] for r in qs]
+    mean_f = sum(math.sqrt(sum(v * v for v in f)) for f in f_of) / len(f_of)
+    err = [math.sqrt(sum((a - b) ** 2 for a, b in zip(fq, fo))) for fq, fo in zip(f_qs, f_of)]
+    rms = math.sqrt(sum(e * e for e in err) / len(err)) / mean_f
+    u_of = float(ref["uncertainty_rms_over_mean_f"])
+    c_a, p_a = (float(v) for v in args["rms_model"])
+    e_qs = c_a * n_qs ** -p_a
+    checks.append({"check": f"rms per-grain |f_qs - f_OF,inf| / mean |f_OF,inf| ({len(err)} grains, N = {n_qs:g})",
+                   "value": rms, "reference": 0.0, "error": rms, "tolerance": u_of + e_qs,
+                   "why": f"OpenFOAM's per-grain uncertainty {u_of:.4f} (rms of max(GCI, last change), stored) + quicksand "
+                          f"{c_a:g} N^-{p_a:g} = {e_qs:.4f} at N = {n_qs:g} ({args.get('rms_why', '')})"})
+    c_s, p_s = (float(v) for v in args["slice_model"])
+    for s in ref["slices"]:
+        ids = s["grains"]
+        s_of = s["sum_fz_extrapolated"]
+        s_qs = sum(f_qs[k][2] for k in ids)
+        tol = float(s["uncertainty"]) / abs(s_of) + c_s * n_qs ** -p_s
+        checks.append(_chk(f"slice {s['slice']} ({len(ids)} grains, z {1e3 * s['z_min']:.3f}-{1e3 * s['z_max']:.3f} mm) "
+                           f"sum F_z / (dp A)", s_qs, s_of, tol,
+                           f"OpenFOAM's slice uncertainty {float(s['uncertainty']) / abs(s_of):.4f} (max(GCI, last change), stored) + quicksand "
+                           f"{c_s:g} N^-{p_s:g} = {c_s * n_qs ** -p_s:.4f} ({args.get('slice_why', '')})"))
+    # from the forces compared (forces.csv), not only the solver's own figure in result.json
+    checks.append(_chk("quicksand |sum F_z - dp A|/(dp A) (forces.csv)", abs(sum(f[2] for f in f_qs) - 1.0), 0.0,
+                       float(args.get("balance_tolerance", 1e-4)),
+                       "Zou-He faces' momentum flux O(d rho/rho x rho u^2/dp) (case force_balance_packing)", relative=False))
+    worst_of = max(abs(float(v) - 1.0) for v in ref["sum_fz_over_dp_A"].values())
+    checks.append(_chk("OpenFOAM max |sum F_z/(dp A) - 1| over the stored resolutions", worst_of, 0.0,
+                       float(args.get("of_balance_tolerance", 1e-4)),
+                       "finite volumes conserve momentum: the grain patches carry dp A up to the fixed iteration "
+                       "count's convergence and Re = 2e-3 inertia", relative=False))
+    # not gated: where the error sits (components, grain size), and the finest OpenFOAM run alone
+    comp = [math.sqrt(sum((fq[c] - fo[c]) ** 2 for fq, fo in zip(f_qs, f_of)) / len(f_of)) / mean_f for c in range(3)]
+    tags = sorted({k.split("_n")[1] for k in of[0] if k.startswith("fx_n")}, key=float)
+    per_res = []
+    for t in tags:
+        e2 = [sum((float(r[f"f{c}_n{t}"]) - fo[i]) ** 2 for i, c in enumerate("xyz")) for r, fo in zip(of, f_of)]
+        e3 = [sum((float(r[f"f{c}_n{t}"]) - fq[i]) ** 2 for i, c in enumerate("xyz")) for r, fq in zip(of, f_qs)]
+        per_res.append(f"OpenFOAM n = {t}: rms vs its limit {math.sqrt(sum(e2) / len(e2)) / mean_f:.4f}, "
+                       f"vs quicksand {math.sqrt(sum(e3) / len(e3)) / mean_f:.4f}")
+    fz_q, fz_o = [f[2] for f in f_qs], [f[2] for f in f_of]
+    notes = [f"rms error per component (x, y, z) / mean |f|: {comp[0]:.4f}, {comp[1]:.4f}, {comp[2]:.4f}; "
+             f"max per-grain |error| / mean |f| {max(err) / mean_f:.4f} (grain {err.index(max(err))})",
+             f"per-grain F_z correlation quicksand vs OpenFOAM r = {_pearson(fz_q, fz_o):.5f}; "
+             f"least-squares scale of quicksand's f on OpenFOAM's "
+             f"{sum(a * b for fq, fo in zip(f_qs, f_of) for a, b in zip(fq, fo)) / sum(b * b for fo in f_of for b in fo):.4f}",
+             f"OpenFOAM observed order {ref.get('observed_order')}, sum F_z/(dp A) per resolution {ref['sum_fz_over_dp_A']}",
+             *per_res,
+             f"quicksand converged {result.get('converged')} after {result.get('steps')} steps, reynolds {result.get('reynolds')}, "
+             f"solid boundary {result['lattice']['solid_boundary']}"]
+    return _gate(run_dir, "openfoam_grain_forces", checks, notes)

@@ -40,7 +40,10 @@ def lines_quick(r):
     smp = r.get("sample")
     if isinstance(smp, dict):
         surf = smp.get("surface") or {}
-        out += [("  dL is", "the mean free surface" if smp.get("top") == "mean_surface" else "the top of the highest grain"),
+        what = {"bulk_equivalent": "the uniform sample at the bulk porosity holding every grain",
+                "mean_surface": "the mean free surface", "highest_grain": "the top of the highest grain"}
+        out += [("  dL is", what.get(smp.get("top"), str(smp.get("top")))),
+                ("  bulk porosity", fmt(smp.get("bulk_porosity"))),
                 ("  free surface mean / rms roughness (m)", f"{fmt(surf.get('mean'))} / {fmt(surf.get('rms'))}"),
                 ("  top of the highest grain (m)", fmt(smp.get("grain_top"))),
                 ("  grains' volume above dL", fmt(smp.get("solid_fraction_above")))]

@@ -1,25 +1,28 @@
 #!/usr/bin/python3
 """The critical gradient over an ensemble of packings: how far the paper's estimator (the
-slice-line intersection) falls from Terzaghi's classical value sample to sample, and how that
-depends on where the sample is taken to end (sample.top).
+slice-line intersection) falls from Terzaghi's classical value sample to sample, read in the mean
+gradient over dL and in the bulk band's own gradient (result.json bulk_band), and how the former
+depends on where the sample is taken to end (sample.top; the scenes use bulk_equivalent).
 
 One quick-condition run per seed and sample.top; each run deposits its own packing (grains.seed),
 so the spread is the sample-to-sample scatter of a finite packing at that size, not a numerical
 error. Prints a table and writes validation/out/quick_ensemble.csv with, per run: seed, sample.top,
-dL, porosity (lattice), classical i_c, the three detectors, the two force balances, and the
-intersection's relative difference; then the mean, standard deviation and range per sample.top.
+dL, porosity (lattice), classical i_c, the detectors (intersection, zero crossing, Terzaghi's
+bottom slice, motion), the two force balances, the bulk band's gradient ratio and its intersection
+against its classical value, and the relative differences; then the mean, standard deviation,
+standard error and range of each difference per sample.top.
 
   /usr/bin/python3 validation/quick_ensemble.py [--bin build/bin/quicksand]
       [--scene scenes/quick/paper-200.toml] [--seeds 1-5] [--nodes 6]
-      [--tops mean_surface,highest_grain] [--set KEY=VALUE ...] [--tag NAME] [--out validation/out]
+      [--tops bulk_equivalent[,mean_surface,highest_grain]] [--set KEY=VALUE ...] [--tag NAME] [--out validation/out]
       [--plot-only]
 
 --set passes scene overrides to every run (a wider box: --set box.lx=4.8e-3 --set box.ly=4.8e-3
 --set grains.count=800); --tag NAME writes quick_ensemble_NAME.csv and its runs apart from the
 default ensemble's.
 
-Long: a paper-200 run at 6 nodes per d_min takes about 2 min on 2 cores, so the default ensemble
-(5 seeds x 2 definitions) about 20 min. A progress line per run.
+Long: a paper-200 run takes 1-3 min on 2 cores (6-16 nodes per d_min), so the default ensemble
+(5 seeds) 5-15 min. A progress line per run.
 """
 import argparse
 import csv
@@ -31,6 +34,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+TOPS = ("bulk_equivalent", "mean_surface", "highest_grain")
+# The relative differences summarized per sample.top.
+DIFFS = ("intersection_vs_classical", "terzaghi_vs_classical", "motion_vs_classical", "band_vs_classical")
 
 
 def seeds_arg(text):
@@ -52,11 +58,13 @@ def main():
     ap.add_argument("--scene", default=str(ROOT / "scenes/quick/paper-200.toml"))
     ap.add_argument("--seeds", type=seeds_arg, default=seeds_arg("1-5"), help="e.g. 1-5 or 1,3,7")
     ap.add_argument("--nodes", type=float, default=6.0, help="lattice.nodes_per_d_min")
-    ap.add_argument("--tops", default="mean_surface,highest_grain", help="sample.top values, comma separated")
+    ap.add_argument("--tops", default="bulk_equivalent", help="sample.top values, comma separated")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
     ap.add_argument("--plot-only", action="store_true", help="redraw quick_ensemble.png from the CSV in --out")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="scene override for every run")
     ap.add_argument("--tag", default="", help="name of a variant ensemble: quick_ensemble_TAG.csv, runs apart")
+    ap.add_argument("--store", metavar="CSV", help="also write the table there as a stored reference for a validation "
+                    "case ('#' lines: command, commit, date; its sha256 in provenance.json beside it)")
     a = ap.parse_args()
     for kv in a.set:
         if "=" not in kv or kv.startswith("="):
@@ -72,8 +80,8 @@ def main():
         print(f"wrote {plot(Path(a.out), Path(a.scene).name, a.nodes, stem)}")
         return
     for t in tops:
-        if t not in ("mean_surface", "highest_grain"):
-            sys.exit(f"--tops: unknown sample.top '{t}' (mean_surface, highest_grain)")
+        if t not in TOPS:
+            sys.exit(f"--tops: unknown sample.top '{t}' ({', '.join(TOPS)})")
     if not Path(a.bin).is_file():
         sys.exit(f"{a.bin}: not found (make build)")
     out = Path(a.out)
@@ -98,29 +106,68 @@ def main():
                    "intersection": j["critical_gradient"], "zero_crossing": j["critical_gradient_zero_crossing"],
                    "motion": j["critical_gradient_motion"], "force_balance": j["critical_gradient_force_balance"],
                    "assembly_balance": j.get("critical_gradient_assembly_balance"),
+                   "terzaghi": j.get("critical_gradient_terzaghi"),
+                   "gradient_ratio": j["bulk_band"]["gradient_ratio"],
+                   "band_local": j["bulk_band"]["critical_gradient_local"],
+                   "band_classical": j["bulk_band"]["critical_gradient_analytic"],
                    "intersection_vs_classical": j["critical_gradient"] / ic - 1,
+                   "terzaghi_vs_classical": j["critical_gradient_terzaghi"] / ic - 1 if j.get("critical_gradient_terzaghi") else None,
                    "motion_vs_classical": j["critical_gradient_motion"] / ic - 1 if j["critical_gradient_motion"] else None,
+                   "band_vs_classical": j["bulk_band"]["relative_difference"],
                    "wall_time_s": time.time() - t0}
             rows.append(row)
             print(f"[{len(rows)}/{n_runs}] seed {seed} {top:13s}: dL {1e3 * row['sample_length_m']:.3f} mm, "
                   f"n {row['porosity_lattice']:.4f}, classical {ic:.4f}, intersection {row['intersection']:.4f} "
-                  f"({100 * row['intersection_vs_classical']:+.2f} %), motion {row['motion']:.4f}, "
+                  f"({100 * row['intersection_vs_classical']:+.2f} %), band {100 * row['band_vs_classical']:+.2f} %, "
+                  f"motion {row['motion']:.4f}, "
                   f"{row['wall_time_s']:.0f} s", flush=True)
     path = out / f"{stem}.csv"
     with path.open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    print(f"\nintersection / classical - 1 over {len(a.seeds)} packings ({Path(a.scene).name}, "
-          f"{a.nodes:g} nodes per d_min{''.join(', ' + kv for kv in a.set)}):")
+    print(f"\nrelative differences over {len(a.seeds)} packings ({Path(a.scene).name}, "
+          f"{a.nodes:g} nodes per d_min{''.join(', ' + kv for kv in a.set)}); SE = sd/sqrt(n):")
     for top in tops:
-        e = [100 * r["intersection_vs_classical"] for r in rows if r["sample_top"] == top]
-        sd = statistics.stdev(e) if len(e) > 1 else 0.0
-        print(f"  {top:13s}: mean {statistics.mean(e):+.2f} %, sd {sd:.2f} %, range {min(e):+.2f} to {max(e):+.2f} %")
+        for key in DIFFS:
+            e = [100 * r[key] for r in rows if r["sample_top"] == top and r[key] is not None]
+            if not e:
+                continue
+            sd = statistics.stdev(e) if len(e) > 1 else 0.0
+            print(f"  {top:15s} {key:27s}: mean {statistics.mean(e):+.2f} %, sd {sd:.2f} %, SE {sd / len(e) ** 0.5:.2f} %, "
+                  f"range {min(e):+.2f} to {max(e):+.2f} %")
     print(f"wrote {path}")
+    if a.store:
+        print(f"wrote {store(Path(a.store), rows, sys.argv)}")
     png = plot(out, Path(a.scene).name + "".join(", " + kv for kv in a.set), a.nodes, stem)
     if png:
         print(f"wrote {png}")
+
+
+def store(path, rows, argv):
+    """The table as a stored reference: '#' lines say how it was made (metrics.ensemble_checks
+    skips them), and provenance.json beside it records its sha256, which the harness checks."""
+    import datetime
+    import hashlib
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or "unknown"
+    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"], capture_output=True,
+                           text=True).stdout.strip()
+    cmd = " ".join(["validation/quick_ensemble.py"] + [x if not x.startswith(str(ROOT)) else str(Path(x).relative_to(ROOT))
+                                                       for x in argv[1:]])
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as f:
+        f.write(f"# {cmd}\n# commit {commit}{'-dirty' if dirty else ''}, "
+                f"{datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%dT%H:%M:%SZ')}\n")
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    prov_path = path.parent / "provenance.json"
+    prov = json.loads(prov_path.read_text()) if prov_path.exists() else {}
+    prov.setdefault("outputs", {})[path.name] = {"sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
+                                                 "command": cmd, "commit": commit}
+    prov_path.write_text(json.dumps(prov, indent=1, sort_keys=True) + "\n")
+    return path
 
 
 def plot(out_dir, scene, nodes, stem="quick_ensemble"):

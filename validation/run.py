@@ -197,7 +197,9 @@ class Case:
         return resolve(self.dir, self.cfg.get("scene", "./scene.toml"))
 
 
-def evaluate_metric(case, result, run_dir):
+def evaluate_metric(case, result, run_dir, mode=None):
+    """The case's metric; a mode's `args` (e.g. [quick] args, the data its resolution needs) are
+    merged over [metric] args."""
     m = case.cfg.get("metric", {})
     if "key" in m:
         return float(dig(result, m["key"])), m["key"]
@@ -205,7 +207,9 @@ def evaluate_metric(case, result, run_dir):
         f = getattr(metrics, m["function"], None)
         if f is None:
             raise CaseError(f"{case.name}: metrics.{m['function']} does not exist")
-        return float(f(result, run_dir, m.get("args", {}))), m.get("name", m["function"])
+        args = dict(m.get("args", {}))
+        args.update((case.mode_cfg(mode) or {}).get("args", {}) if mode else {})
+        return float(f(result, run_dir, args)), m.get("name", m["function"])
     raise CaseError(f"{case.name}: [metric] needs key or function")
 
 
@@ -251,7 +255,7 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
             raise RuntimeError(f"reference run result.json has non-finite {bad[:3]}")
         if r2.get("converged") is False:
             raise RuntimeError("reference run did not converge")
-        v, _ = evaluate_metric(case, r2, rundir_ref)
+        v, _ = evaluate_metric(case, r2, rundir_ref, mode)
         return v, src or f"same scene with {ref['run']}", wall
     raise CaseError(f"{case.name}: [reference] needs value, file, function or run")
 
@@ -306,7 +310,7 @@ def one_run(case, solver, mode, overrides, out_dir, timeout):
         res["note"] = f"result.json holds non-finite values at {bad[:3]}"
         return res
     try:
-        value, _ = evaluate_metric(case, result, out_dir)
+        value, _ = evaluate_metric(case, result, out_dir, mode)
         ref, src, w2 = reference_value(case, result, out_dir, solver, mode, overrides, timeout, out_dir / "reference_run")
     except KeyError as e:
         res["note"] = f"missing key {e} in result.json or reference"

@@ -132,11 +132,24 @@ def test_ensemble(tmp_path):
     figures(sec, 1)
     assert_png(sec.figures[0][0])
     (_, header, table), = sec.tables
-    got = {r[0]: r[1:] for r in table}
+    got = {r[0]: r[2:] for r in table if r[1] == "intersection"}
     assert got["mean_surface"][0] == 3
     assert got["mean_surface"][1] == pytest.approx(100 * (-0.004 + 0.002 + 0.013) / 3)
-    assert got["highest_grain"][2] == pytest.approx(np.std([-3.0, -5.0, -1.6], ddof=1), rel=1e-9)  # sample sd (%)
-    assert (got["highest_grain"][3], got["highest_grain"][4]) == pytest.approx((-5.0, -1.6))
+    sd = np.std([-3.0, -5.0, -1.6], ddof=1)
+    assert got["highest_grain"][2] == pytest.approx(sd, rel=1e-9)  # sample sd (%)
+    assert got["highest_grain"][3] == pytest.approx(sd / 3 ** 0.5, rel=1e-9)  # its standard error
+    assert (got["highest_grain"][4], got["highest_grain"][5]) == pytest.approx((-5.0, -1.6))
+
+
+def test_ensemble_band_series(tmp_path):
+    """The optional series (the band's own gradient, Terzaghi's bottom slice) get their own rows."""
+    rows = ["seed,sample_top,intersection_vs_classical,band_vs_classical,terzaghi_vs_classical"]
+    rows += [f"{s},bulk_equivalent,{-0.03 - 0.001 * s},{0.005 + 0.001 * s},{-0.003}" for s in (1, 2, 3)]
+    (tmp_path / "quick_ensemble.csv").write_text("\n".join(rows) + "\n")
+    (_, header, table), = fig_ensemble.draw(tmp_path, tmp_path).tables
+    means = {r[1]: r[3] for r in table}
+    assert means["intersection in the band's gradient"] == pytest.approx(0.7)
+    assert means["bottom slice (Terzaghi)"] == pytest.approx(-0.3)
 
 
 def test_ensemble_without_table(tmp_path):

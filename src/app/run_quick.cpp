@@ -171,7 +171,9 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.nu = sc.fluid.kinematic_viscosity;
   q.g = sc.gravity.g;
   q.slices = sc.slices.count;
-  q.sample_top = sc.sample_top == "highest_grain" ? coupling::SampleTop::highest_grain : coupling::SampleTop::mean_surface;
+  q.sample_top = sc.sample_top == "highest_grain"  ? coupling::SampleTop::highest_grain
+                 : sc.sample_top == "mean_surface" ? coupling::SampleTop::mean_surface
+                                                   : coupling::SampleTop::bulk_equivalent;
   q.nodes_per_d_min = sc.nodes_per_d_min;
   warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   q.buffer_nodes = sc.buffer_nodes;
@@ -302,6 +304,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["sample"] = {{"top", sc.sample_top},
                  {"length", R.sample_length},
                  {"grain_top", R.grain_top},
+                 {"bulk_porosity", R.bulk_porosity},
                  {"surface", {{"mean", R.surface.mean}, {"rms", R.surface.rms}, {"min", R.surface.min},
                               {"max", R.surface.max}, {"samples_per_side", R.surface.samples_per_side},
                               {"open_fraction", R.surface.open_fraction}}},

@@ -75,9 +75,37 @@ namespace {
 // The share of the worst-case half-node shell above which the lattice porosity is reported as off
 // the geometric one (see the lattice stage).
 constexpr double kPorosityShellShare = 0.1;
+// A slice whose stress at rest is below this share of the bottom slice's is nearly empty (the
+// loose top): its line is fitted, but left out of the intersection and the zero-crossing mean.
+constexpr double kUsedSliceStress = 0.1;
+// The free surface is sampled at d_min/32: its mean converges as the spacing squared away from
+// the grains' rims, 1e-4 d_min.
+constexpr double kSurfaceSpacing = 1.0 / 32;
+// Stress samples over an averaging window once grains move.
+constexpr long long kWindowSamples = 200;
+// Grains whose expected force is below this share of their submerged weight times i are left out
+// of the per-grain linearity deviation: a relative deviation of a force near zero says nothing.
+constexpr double kLinearityFloor = 1e-3;
 
 void add_stage(QuickResult& r, const std::string& name, const Stopwatch& sw) {
   r.stages.push_back({name, sw.seconds(), peak_memory_mib()});
+}
+
+const char* sample_top_label(SampleTop t) {
+  switch (t) {
+    case SampleTop::bulk_equivalent: return "the uniform sample at the bulk porosity holding every grain";
+    case SampleTop::mean_surface: return "mean free surface";
+    case SampleTop::highest_grain: return "top of the highest grain";
+  }
+  return "";
+}
+
+// Geometric porosity of the band [z_lo, z_hi) (exact sphere-slab volumes); 1 for an empty band.
+double band_porosity(const std::vector<geometry::Sphere>& spheres, double area, double z_lo, double z_hi) {
+  if (!(z_hi > z_lo)) return 1;
+  double solid = 0;
+  for (const auto& s : spheres) solid += geometry::sphere_volume_in_slab(s, z_lo, z_hi);
+  return 1 - solid / (area * (z_hi - z_lo));
 }
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
@@ -107,312 +135,53 @@ std::vector<dem::SliceStress> average(const std::vector<std::vector<dem::SliceSt
 
 }  // namespace
 
-QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
-  QuickResult R;
-  const std::size_t N = sp.grains.size();
-  const double gamma_w = sp.rho_w * sp.g;
-  double d_min = 1e300, d_sum = 0, vol = 0;
-  for (std::size_t k = 0; k < N; ++k) {
-    const double d = sp.grains.d[k];
+SampleGeometry measure_sample(const std::vector<geometry::Sphere>& spheres, double lx, double ly, SampleTop top) {
+  SampleGeometry G;
+  G.area = lx * ly;
+  double d_min = 1e300, d_max = 0, vol = 0;
+  for (const auto& s : spheres) {
+    const double d = 2 * s.radius;
     d_min = std::min(d_min, d);
-    d_sum += d;
-    const double V = M_PI * d * d * d / 6;
-    vol += V;
-    R.diameters.push_back(d);
-    // Submerged weight: the lattice pressure is the excess over hydrostatic, so buoyancy is not
-    // in the LBM forces; it enters here, as (rho_s - rho_w) V g.
-    R.submerged_weight.push_back((sp.rho_s - sp.rho_w) * V * sp.g);
+    d_max = std::max(d_max, d);
+    vol += M_PI * d * d * d / 6;
+    G.grain_top = std::max(G.grain_top, s.centre[2] + s.radius);
   }
-  const double W_total = std::accumulate(R.submerged_weight.begin(), R.submerged_weight.end(), 0.0);
-
-  // ---- 1. the sample at rest under its submerged weight (i = 0)
-  Stopwatch sw;
-  dem::Simulation sim(std::move(sp.grains), sp.box, sp.law, sp.dem_options);
-  std::vector<Vec3> weight(N);
-  for (std::size_t k = 0; k < N; ++k) weight[k] = Vec3(0, 0, -R.submerged_weight[k]);
-  sim.set_body_forces(weight);
-  dem::RelaxProgress rp0(sp.relax);
-  auto rel0 = sim.relax(sp.relax, [&](long long steps, const dem::Equilibrium& e) {
-    pr.tick("dem_rest", rp0.status(steps, e), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}", steps,
-            e.unbalanced_force_ratio, e.kinetic_ratio);
-  });
-  pr.tick("dem_rest", rp0.status(rel0.steps, rel0.final, true), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}",
-          rel0.steps, rel0.final.unbalanced_force_ratio, rel0.final.kinetic_ratio);
-  R.rest_converged = rel0.converged;
-  if (!rel0.converged)
-    Progress::warn("the sample did not reach equilibrium under its submerged weight in {} steps (unbalanced {:.2e})",
-                   rel0.steps, rel0.final.unbalanced_force_ratio);
-  sim.set_reference();
-  const double H = sim.top();
-  R.grain_top = H;
-  R.positions = sim.wrapped_positions();
-  R.area = sp.box.lx * sp.box.ly;
-  std::vector<geometry::Sphere> spheres;
-  for (std::size_t k = 0; k < N; ++k) spheres.push_back({R.positions[k], R.diameters[k] / 2});
-  // The surface sampled at d_min/32: its mean converges as the spacing squared away from the
-  // grains' rims, 1e-4 d_min here.
-  R.surface = geometry::surface_profile(spheres, sp.box.lx, sp.box.ly, d_min / 32);
-  R.sample_length = sp.sample_top == SampleTop::mean_surface ? R.surface.mean : H;
+  const double H = G.grain_top;
+  G.surface = geometry::surface_profile(spheres, lx, ly, kSurfaceSpacing * d_min);
+  G.bulk_porosity = band_porosity(spheres, G.area, d_max, H - d_max);
+  if (top == SampleTop::bulk_equivalent && !(G.bulk_porosity < 1))
+    throw InputError(fmt::format("the sample ({:.4g} mm high) is too thin for a bulk band one d_max ({:.4g} mm) from "
+                                 "the floor and from the top: sample.top = \"bulk_equivalent\" has no bulk porosity; "
+                                 "use \"mean_surface\" or \"highest_grain\"",
+                                 H * 1e3, d_max * 1e3));
+  G.sample_length = top == SampleTop::bulk_equivalent ? vol / (G.area * (1 - G.bulk_porosity))
+                    : top == SampleTop::mean_surface  ? G.surface.mean
+                                                      : H;
   double solid_in = 0;
-  for (const auto& s : spheres) solid_in += geometry::sphere_volume_in_slab(s, 0.0, R.sample_length);
-  R.solid_above_sample = 1 - solid_in / vol;
-  R.submerged_weight_sample = (sp.rho_s - sp.rho_w) * sp.g * solid_in;
-  R.porosity_geometric = 1 - solid_in / (R.area * R.sample_length);
-  add_stage(R, "dem_rest", sw);
-  pr.line("  sample at rest: {} grains, top of the highest at {:.4g} mm ({} DEM steps); free surface at {:.4g} mm "
-          "(mean, rms roughness {:.3g} mm)",
-          N, H * 1e3, rel0.steps, R.surface.mean * 1e3, R.surface.rms * 1e3);
-  pr.line("  sample length dL = {:.4g} mm ({}): {:.2f} % of the grains' volume above it",
-          R.sample_length * 1e3, sp.sample_top == SampleTop::mean_surface ? "mean free surface" : "top of the highest grain",
-          100 * R.solid_above_sample);
-  if (R.surface.open_fraction > 0 && sp.sample_top == SampleTop::mean_surface)
-    Progress::warn("the free surface reaches the floor over {:.3g} % of the area (columns with no grain above them: "
-                   "straight channels through the sample, as in a lattice-aligned array); the mean free surface counts "
-                   "them at z = 0, so dL = {:.4g} mm is short of the sample: use sample.top = \"highest_grain\"",
-                   100 * R.surface.open_fraction, R.sample_length * 1e3);
+  for (const auto& s : spheres) solid_in += geometry::sphere_volume_in_slab(s, 0.0, G.sample_length);
+  G.solid_above_sample = 1 - solid_in / vol;
+  // The grains the sample counts: those inside [0, dL) for the mean surface, every one otherwise.
+  G.solid_volume_sample = top == SampleTop::mean_surface ? solid_in : vol;
+  G.porosity_geometric = 1 - G.solid_volume_sample / (G.area * G.sample_length);
+  return G;
+}
 
-  // ---- 2. the lattice: a slab holding every grain, [0, n_slab dx) (dL <= n_slab dx), between fluid layers and Zou-He faces
-  sw = Stopwatch();
-  const BedLattice lat = bed_lattice(sp.box.lx, sp.box.ly, d_min, H, sp.nodes_per_d_min, sp.buffer_nodes);
-  const geometry::Grid& grid = lat.grid;
-  const int n_slab = lat.slab_hi - lat.slab_lo;
-  const int b = lat.slab_lo;
-  // The drive (a body force over the slab [0, n_slab dx), which holds every grain) is set so that
-  // the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
-  const double slab_length = n_slab * grid.dx;
-  const double to_slab = R.sample_length / slab_length;
-  FixedBedSpec fb;
-  fb.spheres = spheres;
-  fb.grid = grid;
-  fb.slab_lo = b;
-  fb.slab_hi = b + n_slab;
-  fb.schemes = sp.schemes;
-  fb.params = sp.params;
-  fb.rho = sp.rho_w;
-  fb.nu = sp.nu;
-  fb.steady = sp.steady;
-  if (!(fb.steady.velocity_tolerance > 0)) fb.steady.velocity_tolerance = 10 * fb.steady.tolerance;
-  FixedBed bed(std::move(fb));
-  R.units = bed.units();
-  R.porosity_lattice = bed.lattice_porosity(0.0, R.sample_length);
-  add_stage(R, "lattice", sw);
-  // A sphere's nodes miss or add at most a half-node shell, 3 (1 - n) / N of the porosity at N nodes
-  // per diameter; grains at random offsets cancel that to far below a tenth of it (the paper
-  // scene: 3e-4), grains aligned with the lattice (a cubic array on the nodes) do not.
-  const double n_nodes = d_min / grid.dx;
-  const double porosity_bound = kPorosityShellShare * 3 * (1 - R.porosity_geometric) / n_nodes;
-  if (std::abs(R.porosity_lattice - R.porosity_geometric) > porosity_bound)
-    Progress::warn("the lattice porosity {:.4f} differs from the geometric {:.4f} by more than {:.3g} (a tenth of "
-                   "the half-node shell at {:.1f} nodes per d_min): grains aligned with the lattice or under-resolved; "
-                   "the classical i_c of the two differ by {:.2g} %: raise lattice.nodes_per_d_min or offset the grains",
-                   R.porosity_lattice, R.porosity_geometric, porosity_bound, n_nodes,
-                   100 * std::abs(R.porosity_geometric - R.porosity_lattice) / (1 - R.porosity_geometric));
-  pr.line("  lattice {} x {} x {} ({} fluid nodes), dx = {:.4g} m ({:.1f} nodes per d_min), slab {:.4g} mm; "
-          "sample porosity {:.4f} (lattice) {:.4f} (geometric)",
-          grid.nx, grid.ny, grid.nz, bed.topology().size(), grid.dx, d_min / grid.dx, slab_length * 1e3,
-          R.porosity_lattice, R.porosity_geometric);
-
-  // ---- 3. seepage forces at the reference gradient, and the proportionality check
-  // The lattice is weakly compressible: the drive builds lattice density differences up to about
-  // 3 G_lu n_slab, and the physical gradients (i ~ 1) would make them O(1) at tau ~ 1. Stokes flow
-  // is linear, so the reference is solved at a gradient small enough for that bound to be
-  // `reference_density_variation`, and the ramp scales it.
-  sw = Stopwatch();
-  // Below tau = 1 the velocity of a given G_lu grows as 1/nu_lu, and with it the lattice Reynolds
-  // number u d / nu_lu as 1/nu_lu^2 (x100 at tau = 0.55): the drive shrinks by nu_lu^2 there, so
-  // that the reference flow is as close to Stokes flow as at tau = 1 (and the ramp's linear scaling
-  // as exact) whatever tau is chosen for convergence.
-  const double nu_ratio = std::min(1.0, bed.units().nu_lu() / (0.5 / 3.0));
-  R.i_ref = sp.i_ref > 0 ? sp.i_ref
-                         : bed.units().force_density_to_si(sp.reference_density_variation * nu_ratio * nu_ratio /
-                                                           (3.0 * n_slab)) /
-                               (gamma_w * to_slab);
-  pr.line("  lbm at the reference gradient i = {:.4g}", R.i_ref);
-  R.reference = bed.solve(R.i_ref * gamma_w * to_slab, pr, sp.reference_hooks, "lbm_reference");
-  if (sp.keep_fields) R.reference_fields = bed.fields();
-  if (!R.reference.converged)
-    Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps",
-                   R.reference.steps, R.reference.residual);
-  pr.line("    {} steps, {:.1f} s, sum Fz / (dp A) = {:.6f}, max|u| = {:.2e} lu, rho in [{:.6f}, {:.6f}]; distance to the "
-          "steady state {:.1e} (extrapolated, decay {:.3f} per {}-step window)",
-          R.reference.steps, R.reference.wall_time_s, R.reference.total[2] / (R.reference.pressure_drop * R.area),
-          R.reference.u_max_lu, R.reference.rho_min, R.reference.rho_max, R.reference.error_estimate,
-          R.reference.decay_rate, R.reference.window);
-  add_stage(R, "lbm_reference", sw);
-  sw = Stopwatch();
-  for (double factor : sp.linearity_factors) {
-    const double i = factor * R.i_ref;
-    pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
-    const auto s = bed.solve(i * gamma_w * to_slab, pr, {}, fmt::format("lbm_linearity_{:g}x", factor));
-    LinearityCheck c;
-    c.i = i;
-    c.steps = s.steps;
-    c.error_estimate = s.error_estimate;
-    const double scale = i / R.i_ref;
-    c.total_ratio = s.total[2] / (scale * R.reference.total[2]);
-    std::size_t worst = 0;
-    for (std::size_t k = 0; k < N; ++k) {
-      const double dev = std::abs(s.force[k][2] - scale * R.reference.force[k][2]) / R.submerged_weight[k];
-      if (dev > c.max_grain_deviation) {
-        c.max_grain_deviation = dev;
-        worst = k;
-      }
-    }
-    pr.line("    worst grain {}: Fz {:.4e} N vs {:.4e} N scaled from the reference (W' = {:.4e} N)", worst,
-            s.force[worst][2], scale * R.reference.force[worst][2], R.submerged_weight[worst]);
-    c.reynolds = s.superficial_velocity * d_sum / double(N) / sp.nu;
-    R.linearity_deviation_total = std::max(R.linearity_deviation_total, std::abs(c.total_ratio - 1));
-    // per grain: relative to the grain's own expected force (force over weight at gradient i)
-    double dev = 0;
-    for (std::size_t k = 0; k < N; ++k) {
-      const double expect = scale * R.reference.force[k][2];
-      if (std::abs(expect) > 1e-3 * R.submerged_weight[k] * i)
-        dev = std::max(dev, std::abs(s.force[k][2] - expect) / std::abs(expect));
-    }
-    R.linearity_deviation_per_grain = std::max(R.linearity_deviation_per_grain, dev);
-    pr.line("    total ratio {:.6f}, max per-grain deviation {:.2e} W', Re = {:.3g}", c.total_ratio,
-            c.max_grain_deviation, c.reynolds);
-    R.linearity.push_back(c);
-  }
-  add_stage(R, "lbm_linearity", sw);
-
-  // ---- 4. the ramp
-  sw = Stopwatch();
-  const double thr = sp.motion_threshold * d_min;
-  auto forces_at = [&](double i) {
-    std::vector<Vec3> f(N);
-    if (sp.recompute_forces && i > 0) {
-      const auto s = bed.solve(i * gamma_w * to_slab, pr, {}, fmt::format("lbm_ramp_i{:.4g}", i));
-      for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + s.force[k];
-    } else {
-      for (std::size_t k = 0; k < N; ++k) f[k] = weight[k] + (i / R.i_ref) * R.reference.force[k];
-    }
-    return f;
-  };
-  // One gradient: relax; static if no grain moved beyond the threshold, else average a window.
-  auto evaluate = [&](dem::Simulation& s, double i) {
-    RampPoint p;
-    p.i = i;
-    const auto f = forces_at(i);
-    for (std::size_t k = 0; k < N; ++k) p.total_force_z += f[k][2] - weight[k][2];
-    s.set_body_forces(f);
-    // Relax in windows; stop early once the bulk has moved (it will not settle: the frozen
-    // seepage forces exceed the weight).
-    auto lifted = [&](const dem::Simulation& ss) {
-      std::size_t n = 0;
-      for (const auto& d : ss.displacement()) n += d.norm() > thr;
-      return double(n) / double(N);
-    };
-    const long long every = std::max<long long>(1, sp.relax.check_every);
-    const long long cap = std::min<long long>(sp.relax.max_steps, sp.ramp_relax_steps);
-    while (p.dem_steps < cap) {
-      s.run(every);
-      p.dem_steps += every;
-      if (lifted(s) > sp.bulk_fraction) break;
-      const auto e = s.equilibrium();
-      if (e.unbalanced_force_ratio < sp.relax.unbalanced_force_ratio && e.kinetic_ratio < sp.relax.kinetic_ratio) {
-        p.converged = true;
-        break;
-      }
-    }
-    p.max_displacement = s.max_displacement();
-    p.lifted_fraction = lifted(s);
-    p.moving = p.lifted_fraction > sp.bulk_fraction;
-    if (!p.moving) {
-      p.stress = s.stress_profile(sp.slices, 0.0, R.sample_length);
-    } else {
-      std::vector<std::vector<dem::SliceStress>> samples;
-      s.run(sp.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp.slices, 0.0, R.sample_length)); },
-            std::max<long long>(1, sp.window_steps / 200));
-      p.dem_steps += sp.window_steps;
-      p.max_displacement = s.max_displacement();
-      p.stress = average(samples);
-    }
-    if (sp.keep_ramp_grains) {
-      p.grains.positions = s.wrapped_positions();
-      p.grains.displacement = s.displacement();
-      for (std::size_t k = 0; k < N; ++k) {
-        p.grains.force.push_back(f[k] - weight[k]);
-        const double z = p.grains.positions[k][2];
-        double szz = 0;
-        for (const auto& sl : p.stress)
-          if (z >= sl.z_min && z < sl.z_max) szz = sl.sigma_zz;
-        p.grains.sigma_zz.push_back(szz);
-      }
-    }
-    return p;
-  };
-  dem::Simulation last_static = sim;
-  double i_static = 0, i_moving = -1;
-  for (int k = 0; k < sp.i_steps; ++k) {
-    const double i = sp.i_steps > 1 ? sp.i_max * k / (sp.i_steps - 1) : 0.0;
-    RampPoint p = evaluate(sim, i);
-    pr.step("ramp",
-            {k + 1, double(k + 1) / sp.i_steps, double(sp.i_steps - k - 1), fmt::format("i = {:g} in {} gradients", sp.i_max, sp.i_steps),
-             {{"i", i}, {"moving", p.moving ? 1.0 : 0.0}, {"lifted_fraction", p.lifted_fraction},
-              {"max_displacement_d_min", p.max_displacement / d_min}, {"dem_steps", double(p.dem_steps)},
-              {"sigma_zz_bottom", p.stress.front().sigma_zz}}},
-            "  i = {:6.3f}: {}  moved {:5.1f}% of grains, max displacement {:.2e} d_min, {} DEM steps, bottom sigma_zz {:.4g} Pa",
-            i, p.moving ? "MOVING" : (p.converged ? "static" : "static (relax cap)"), 100 * p.lifted_fraction,
-            p.max_displacement / d_min, p.dem_steps, p.stress.front().sigma_zz);
-    if (p.lifted_fraction > 0 && std::isnan(R.i_first_grain_motion)) R.i_first_grain_motion = i;
-    if (!p.moving) {
-      last_static = sim;
-      i_static = i;
-    } else if (i_moving < 0) {
-      i_moving = i;
-    }
-    R.ramp.push_back(std::move(p));
-  }
-  add_stage(R, "dem_ramp", sw);
-
-  // ---- 5. detectors
-  sw = Stopwatch();
-  R.sigma_bottom_0 = R.ramp.front().stress.front().sigma_zz;
-  if (!(R.sigma_bottom_0 > 0)) throw std::runtime_error("no compressive stress at the bottom of the sample at i = 0");
-  // motion onset, refined by bisection between the last static and the first moving gradient
-  if (i_moving > 0) {
-    double lo = i_static, hi = i_moving;
-    for (int it = 0; it < sp.bisection_steps; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      dem::Simulation trial = last_static;
-      RampPoint p = evaluate(trial, mid);
-      pr.step("onset_bisection",
-              {it + 1, double(it + 1) / sp.bisection_steps, double(sp.bisection_steps - it - 1),
-               fmt::format("{} bisections", sp.bisection_steps), {{"i", mid}, {"moving", p.moving ? 1.0 : 0.0}}},
-              "  onset bisection i = {:.4f}: {}", mid, p.moving ? "moving" : "static");
-      if (p.moving) hi = mid;
-      else {
-        lo = mid;
-        last_static = std::move(trial);
-      }
-    }
-    R.i_c_motion_bracket_lo = lo;
-    R.i_c_motion_bracket_hi = hi;
-    R.i_c_motion = 0.5 * (lo + hi);
-  } else {
-    Progress::warn("no bulk motion up to the ramp's last gradient i = {:g} (more than {:g} % of the grains moving): "
-                   "critical_gradient_motion is null; raise gradient.max (the classical i_c of this sample is {:.3g})",
-                   sp.i_max, 100 * sp.bulk_fraction, (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w);
-  }
-  // Linear fits of the normalized slice stresses over the linear part of the ramp: the points at
-  // which the relaxation reached equilibrium. A point that hit the relaxation cap has grains on
-  // the move (the surface's, or a creeping bulk): its stress is a snapshot of a transient.
-  for (auto& p : R.ramp) p.fitted = !p.moving && p.converged;
+SliceDetectors fit_slices(const std::vector<RampPoint>& ramp, int slices, double sigma_bottom_0) {
+  SliceDetectors D;
   std::vector<double> A, B, zeros;
-  for (int s = 0; s < sp.slices; ++s) {
+  for (int s = 0; s < slices; ++s) {
     std::vector<double> x, y;
-    for (const auto& p : R.ramp)
+    for (const auto& p : ramp)
       if (p.fitted) {
         x.push_back(p.i);
-        y.push_back(p.stress[std::size_t(s)].sigma_zz / R.sigma_bottom_0);
+        y.push_back(p.stress[std::size_t(s)].sigma_zz / sigma_bottom_0);
       }
     SliceFit f;
     f.slice = s;
-    f.z_min = R.ramp.front().stress[std::size_t(s)].z_min;
-    f.z_max = R.ramp.front().stress[std::size_t(s)].z_max;
+    f.z_min = ramp.front().stress[std::size_t(s)].z_min;
+    f.z_max = ramp.front().stress[std::size_t(s)].z_max;
     f.points_used = int(x.size());
-    f.used = R.ramp.front().stress[std::size_t(s)].sigma_zz / R.sigma_bottom_0 >= 0.1;
+    f.used = ramp.front().stress[std::size_t(s)].sigma_zz / sigma_bottom_0 >= kUsedSliceStress;
     if (x.size() >= 2) {
       const double mx = mean(x), my = mean(y);
       double sxy = 0, sxx = 0;
@@ -424,38 +193,464 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
       f.intercept = my - f.slope * mx;
       f.zero_crossing = f.slope != 0 ? -f.intercept / f.slope : 0;
     }
-    if (s == 0 && x.size() >= 2) R.i_c_terzaghi = f.zero_crossing;
+    if (s == 0 && x.size() >= 2) D.terzaghi = f.zero_crossing;
     if (x.size() >= 2 && f.used) {
       A.push_back(f.intercept);
       B.push_back(f.slope);
       zeros.push_back(f.zero_crossing);
     }
-    R.fits.push_back(f);
+    D.fits.push_back(f);
   }
   if (zeros.size() >= 2) {
     double y = 0;
-    if (!line_intersection(A, B, R.i_c_intersection, y)) R.i_c_intersection = mean(zeros);
+    if (!line_intersection(A, B, D.intersection, y)) D.intersection = mean(zeros);
     // Spread: the pairwise intersections of the slice lines around the common point.
     std::vector<double> pair;
     for (std::size_t p = 0; p < A.size(); ++p)
       for (std::size_t q = p + 1; q < A.size(); ++q)
         if (std::abs(B[p] - B[q]) > 1e-12 * std::abs(B[p])) pair.push_back(-(A[p] - A[q]) / (B[p] - B[q]));
-    R.i_c_intersection_spread = stdev(pair);
-    R.i_c_zero_crossing = mean(zeros);
-    R.i_c_zero_crossing_spread = stdev(zeros);
+    D.intersection_spread = stdev(pair);
+    D.zero_crossing = mean(zeros);
+    D.zero_crossing_spread = stdev(zeros);
   }
+  return D;
+}
+
+namespace {
+
+// The pressure gradient over the slab (FixedBed's drive) for a hydraulic gradient i over dL: the
+// slab holds every grain, so the drop across it is dp = i gamma_w dL.
+struct Drive {
+  double gamma_w, to_slab;  // N/m^3; dL over the slab's length
+  double gradient(double i) const { return i * gamma_w * to_slab; }
+};
+
+// The grains' sizes and submerged weights. Submerged weight: the lattice pressure is the excess
+// over hydrostatic, so buoyancy is not in the LBM forces; it enters here, as (rho_s - rho_w) V g.
+struct GrainSet {
+  std::vector<double> d, submerged_weight;
+  std::vector<Vec3> weight;  // the body force of each grain at i = 0
+  double d_min = 1e300, d_max = 0, d_sum = 0, weight_total = 0;
+};
+
+GrainSet grain_set(const dem::Grains& g, const QuickSpec& sp) {
+  GrainSet G;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double d = g.d[k];
+    G.d_min = std::min(G.d_min, d);
+    G.d_max = std::max(G.d_max, d);
+    G.d_sum += d;
+    G.d.push_back(d);
+    G.submerged_weight.push_back((sp.rho_s - sp.rho_w) * (M_PI * d * d * d / 6) * sp.g);
+    G.weight.push_back(Vec3(0, 0, -G.submerged_weight.back()));
+  }
+  G.weight_total = std::accumulate(G.submerged_weight.begin(), G.submerged_weight.end(), 0.0);
+  return G;
+}
+
+// Stage 1: the sample at rest under its submerged weight (i = 0); the DEM's reference state.
+dem::RelaxResult settle_at_rest(dem::Simulation& sim, const GrainSet& gs, const dem::RelaxCriteria& relax, Progress& pr) {
+  sim.set_body_forces(gs.weight);
+  dem::RelaxProgress rp(relax);
+  const auto rel = sim.relax(relax, [&](long long steps, const dem::Equilibrium& e) {
+    pr.tick("dem_rest", rp.status(steps, e), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}", steps,
+            e.unbalanced_force_ratio, e.kinetic_ratio);
+  });
+  pr.tick("dem_rest", rp.status(rel.steps, rel.final, true), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}",
+          rel.steps, rel.final.unbalanced_force_ratio, rel.final.kinetic_ratio);
+  if (!rel.converged)
+    Progress::warn("the sample did not reach equilibrium under its submerged weight in {} steps (unbalanced {:.2e})",
+                   rel.steps, rel.final.unbalanced_force_ratio);
+  sim.set_reference();
+  return rel;
+}
+
+void report_sample(const SampleGeometry& G, SampleTop top, std::size_t grains, long long steps, Progress& pr) {
+  pr.line("  sample at rest: {} grains, top of the highest at {:.4g} mm ({} DEM steps); free surface at {:.4g} mm "
+          "(mean, rms roughness {:.3g} mm)",
+          grains, G.grain_top * 1e3, steps, G.surface.mean * 1e3, G.surface.rms * 1e3);
+  pr.line("  sample length dL = {:.4g} mm ({}): {:.2f} % of the grains' volume above it", G.sample_length * 1e3,
+          sample_top_label(top), 100 * G.solid_above_sample);
+  if (G.surface.open_fraction > 0 && top == SampleTop::mean_surface)
+    Progress::warn("the free surface reaches the floor over {:.3g} % of the area (columns with no grain above them: "
+                   "straight channels through the sample, as in a lattice-aligned array); the mean free surface counts "
+                   "them at z = 0, so dL = {:.4g} mm is short of the sample: use sample.top = \"highest_grain\"",
+                   100 * G.surface.open_fraction, G.sample_length * 1e3);
+}
+
+// Stage 2: the lattice, a slab [0, n_slab dx) holding every grain (dL <= n_slab dx) between fluid
+// layers and Zou-He faces, and the fixed bed on it.
+FixedBed make_bed(const QuickSpec& sp, const std::vector<geometry::Sphere>& spheres, const BedLattice& lat) {
+  FixedBedSpec fb;
+  fb.spheres = spheres;
+  fb.grid = lat.grid;
+  fb.slab_lo = lat.slab_lo;
+  fb.slab_hi = lat.slab_hi;
+  fb.schemes = sp.schemes;
+  fb.params = sp.params;
+  fb.rho = sp.rho_w;
+  fb.nu = sp.nu;
+  fb.steady = sp.steady;
+  if (!(fb.steady.velocity_tolerance > 0)) fb.steady.velocity_tolerance = 10 * fb.steady.tolerance;
+  return FixedBed(std::move(fb));
+}
+
+// The lattice's porosity of the sample: its solid volume of the grains the sample counts, over
+// A dL, as the geometric one; a warning where the two differ by more than the grains' random
+// offsets allow.
+double lattice_sample_porosity(const FixedBed& bed, const BedLattice& lat, const SampleGeometry& G, SampleTop top,
+                               double d_min, Progress& pr) {
+  const double slab_length = (lat.slab_hi - lat.slab_lo) * lat.grid.dx;
+  const double n = top == SampleTop::mean_surface
+                       ? bed.lattice_porosity(0.0, G.sample_length)
+                       : 1 - (1 - bed.lattice_porosity(0.0, slab_length)) * slab_length / G.sample_length;
+  // A sphere's nodes miss or add at most a half-node shell, 3 (1 - n) / N of the porosity at N nodes
+  // per diameter; grains at random offsets cancel that to far below a tenth of it, grains aligned
+  // with the lattice (a cubic array on the nodes) do not.
+  const double n_nodes = d_min / lat.grid.dx;
+  const double bound = kPorosityShellShare * 3 * (1 - G.porosity_geometric) / n_nodes;
+  if (std::abs(n - G.porosity_geometric) > bound)
+    Progress::warn("the lattice porosity {:.4f} differs from the geometric {:.4f} by more than {:.3g} (a tenth of "
+                   "the half-node shell at {:.1f} nodes per d_min): grains aligned with the lattice or under-resolved; "
+                   "the classical i_c of the two differ by {:.2g} %: raise lattice.nodes_per_d_min or offset the grains",
+                   n, G.porosity_geometric, bound, n_nodes, 100 * std::abs(G.porosity_geometric - n) / (1 - G.porosity_geometric));
+  pr.line("  lattice {} x {} x {} ({} fluid nodes), dx = {:.4g} m ({:.1f} nodes per d_min), slab {:.4g} mm; "
+          "sample porosity {:.4f} (lattice) {:.4f} (geometric)",
+          lat.grid.nx, lat.grid.ny, lat.grid.nz, bed.topology().size(), lat.grid.dx, n_nodes, slab_length * 1e3, n,
+          G.porosity_geometric);
+  return n;
+}
+
+// The reference gradient. The lattice is weakly compressible: the drive builds lattice density
+// differences up to about 3 G_lu n_slab, and the physical gradients (i ~ 1) would make them O(1)
+// at tau ~ 1. Stokes flow is linear, so the reference is solved at a gradient small enough for
+// that bound to be `reference_density_variation`, and the ramp scales it. Below tau = 1 the
+// velocity of a given G_lu grows as 1/nu_lu, and with it the lattice Reynolds number u d / nu_lu
+// as 1/nu_lu^2 (x100 at tau = 0.55): the drive shrinks by nu_lu^2 there, so that the reference
+// flow is as close to Stokes flow as at tau = 1 (and the ramp's linear scaling as exact) whatever
+// tau is chosen for convergence.
+double reference_gradient(const QuickSpec& sp, const FixedBed& bed, int n_slab, const Drive& drive) {
+  if (sp.i_ref > 0) return sp.i_ref;
+  const double nu_ratio = std::min(1.0, bed.units().nu_lu() / (0.5 / 3.0));
+  return bed.units().force_density_to_si(sp.reference_density_variation * nu_ratio * nu_ratio / (3.0 * n_slab)) /
+         (drive.gamma_w * drive.to_slab);
+}
+
+// Stage 3: the seepage forces at the reference gradient.
+FixedBedSolution solve_reference(FixedBed& bed, const QuickSpec& sp, double i_ref, const Drive& drive, double area,
+                                 Progress& pr) {
+  pr.line("  lbm at the reference gradient i = {:.4g}", i_ref);
+  FixedBedSolution ref = bed.solve(drive.gradient(i_ref), pr, sp.reference_hooks, "lbm_reference");
+  if (!ref.converged)
+    Progress::warn("the reference flow did not converge in {} steps (residual {:.2e}); raise flow.max_steps", ref.steps,
+                   ref.residual);
+  pr.line("    {} steps, {:.1f} s, sum Fz / (dp A) = {:.6f}, max|u| = {:.2e} lu, rho in [{:.6f}, {:.6f}]; distance to the "
+          "steady state {:.1e} (extrapolated, decay {:.3f} per {}-step window)",
+          ref.steps, ref.wall_time_s, ref.total[2] / (ref.pressure_drop * area), ref.u_max_lu, ref.rho_min, ref.rho_max,
+          ref.error_estimate, ref.decay_rate, ref.window);
+  return ref;
+}
+
+// Stage 3b: the proportionality check, solves at multiples of the reference gradient.
+struct Linearity {
+  std::vector<LinearityCheck> checks;
+  double total = 0, per_grain = 0;  // the worst deviations over the checks
+};
+
+LinearityCheck linearity_at(double i, const FixedBedSolution& s, const FixedBedSolution& ref, double i_ref,
+                            const GrainSet& gs, double nu, double& per_grain, Progress& pr) {
+  const std::size_t N = gs.d.size();
+  LinearityCheck c;
+  c.i = i;
+  c.steps = s.steps;
+  c.error_estimate = s.error_estimate;
+  const double scale = i / i_ref;
+  c.total_ratio = s.total[2] / (scale * ref.total[2]);
+  std::size_t worst = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const double dev = std::abs(s.force[k][2] - scale * ref.force[k][2]) / gs.submerged_weight[k];
+    if (dev > c.max_grain_deviation) {
+      c.max_grain_deviation = dev;
+      worst = k;
+    }
+  }
+  pr.line("    worst grain {}: Fz {:.4e} N vs {:.4e} N scaled from the reference (W' = {:.4e} N)", worst, s.force[worst][2],
+          scale * ref.force[worst][2], gs.submerged_weight[worst]);
+  c.reynolds = s.superficial_velocity * gs.d_sum / double(N) / nu;
+  // per grain: relative to the grain's own expected force (force over weight at gradient i)
+  per_grain = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const double expect = scale * ref.force[k][2];
+    if (std::abs(expect) > kLinearityFloor * gs.submerged_weight[k] * i)
+      per_grain = std::max(per_grain, std::abs(s.force[k][2] - expect) / std::abs(expect));
+  }
+  pr.line("    total ratio {:.6f}, max per-grain deviation {:.2e} W', Re = {:.3g}", c.total_ratio, c.max_grain_deviation,
+          c.reynolds);
+  return c;
+}
+
+Linearity check_linearity(FixedBed& bed, const QuickSpec& sp, const FixedBedSolution& ref, double i_ref,
+                          const Drive& drive, const GrainSet& gs, Progress& pr) {
+  Linearity L;
+  for (double factor : sp.linearity_factors) {
+    const double i = factor * i_ref;
+    pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
+    const auto s = bed.solve(drive.gradient(i), pr, {}, fmt::format("lbm_linearity_{:g}x", factor));
+    double per_grain = 0;
+    L.checks.push_back(linearity_at(i, s, ref, i_ref, gs, sp.nu, per_grain, pr));
+    L.total = std::max(L.total, std::abs(L.checks.back().total_ratio - 1));
+    L.per_grain = std::max(L.per_grain, per_grain);
+  }
+  return L;
+}
+
+// Stage 4: one gradient of the ramp on a DEM state: relax; static if no more than bulk_fraction of
+// the grains moved beyond the threshold, else the stresses averaged over a window.
+class Ramp {
+ public:
+  Ramp(const QuickSpec& sp, FixedBed& bed, const FixedBedSolution& ref, double i_ref, const Drive& drive,
+       const GrainSet& gs, double sample_length, Progress& pr)
+      : sp_(sp), bed_(bed), ref_(ref), i_ref_(i_ref), drive_(drive), gs_(gs), dL_(sample_length),
+        pr_(pr), threshold_(sp.motion_threshold * gs.d_min) {}
+
+  RampPoint evaluate(dem::Simulation& s, double i) const {
+    RampPoint p;
+    p.i = i;
+    const auto f = forces_at(i);
+    for (std::size_t k = 0; k < f.size(); ++k) p.total_force_z += f[k][2] - gs_.weight[k][2];
+    s.set_body_forces(f);
+    relax(s, p);
+    p.max_displacement = s.max_displacement();
+    p.lifted_fraction = lifted(s);
+    p.moving = p.lifted_fraction > sp_.bulk_fraction;
+    if (!p.moving) p.stress = s.stress_profile(sp_.slices, 0.0, dL_);
+    else average_window(s, p);
+    if (sp_.keep_ramp_grains) keep_grains(s, f, p);
+    return p;
+  }
+
+ private:
+  // Submerged weight plus the seepage forces at gradient i: the reference's scaled, or solved anew.
+  std::vector<Vec3> forces_at(double i) const {
+    const std::size_t N = gs_.d.size();
+    std::vector<Vec3> f(N);
+    if (sp_.recompute_forces && i > 0) {
+      const auto s = bed_.solve(drive_.gradient(i), pr_, {}, fmt::format("lbm_ramp_i{:.4g}", i));
+      for (std::size_t k = 0; k < N; ++k) f[k] = gs_.weight[k] + s.force[k];
+    } else {
+      for (std::size_t k = 0; k < N; ++k) f[k] = gs_.weight[k] + (i / i_ref_) * ref_.force[k];
+    }
+    return f;
+  }
+  double lifted(const dem::Simulation& s) const {
+    std::size_t n = 0;
+    for (const auto& d : s.displacement()) n += d.norm() > threshold_;
+    return double(n) / double(gs_.d.size());
+  }
+  // Relax in windows; stop early once the bulk has moved (it will not settle: the frozen seepage
+  // forces exceed the weight).
+  void relax(dem::Simulation& s, RampPoint& p) const {
+    const long long every = std::max<long long>(1, sp_.relax.check_every);
+    const long long cap = std::min<long long>(sp_.relax.max_steps, sp_.ramp_relax_steps);
+    while (p.dem_steps < cap) {
+      s.run(every);
+      p.dem_steps += every;
+      if (lifted(s) > sp_.bulk_fraction) break;
+      const auto e = s.equilibrium();
+      if (e.unbalanced_force_ratio < sp_.relax.unbalanced_force_ratio && e.kinetic_ratio < sp_.relax.kinetic_ratio) {
+        p.converged = true;
+        break;
+      }
+    }
+  }
+  void average_window(dem::Simulation& s, RampPoint& p) const {
+    std::vector<std::vector<dem::SliceStress>> samples;
+    s.run(sp_.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp_.slices, 0.0, dL_)); },
+          std::max<long long>(1, sp_.window_steps / kWindowSamples));
+    p.dem_steps += sp_.window_steps;
+    p.max_displacement = s.max_displacement();
+    p.stress = average(samples);
+  }
+  void keep_grains(const dem::Simulation& s, const std::vector<Vec3>& f, RampPoint& p) const {
+    p.grains.positions = s.wrapped_positions();
+    p.grains.displacement = s.displacement();
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      p.grains.force.push_back(f[k] - gs_.weight[k]);
+      const double z = p.grains.positions[k][2];
+      double szz = 0;
+      for (const auto& sl : p.stress)
+        if (z >= sl.z_min && z < sl.z_max) szz = sl.sigma_zz;
+      p.grains.sigma_zz.push_back(szz);
+    }
+  }
+
+  const QuickSpec& sp_;
+  FixedBed& bed_;
+  const FixedBedSolution& ref_;
+  double i_ref_;
+  const Drive& drive_;
+  const GrainSet& gs_;
+  double dL_;
+  Progress& pr_;
+  double threshold_;  // m, the displacement that counts as motion
+};
+
+// The ramp's gradients in order; the last static state and gradient, and the first moving one.
+struct RampSweep {
+  std::vector<RampPoint> points;
+  std::optional<dem::Simulation> last_static;
+  double i_static = 0, i_moving = -1;
+  double i_first_grain_motion = NAN;
+};
+
+RampSweep sweep_ramp(const Ramp& ramp, dem::Simulation& sim, const QuickSpec& sp, double d_min, Progress& pr) {
+  RampSweep R;
+  R.last_static = sim;
+  for (int k = 0; k < sp.i_steps; ++k) {
+    const double i = sp.i_steps > 1 ? sp.i_max * k / (sp.i_steps - 1) : 0.0;
+    RampPoint p = ramp.evaluate(sim, i);
+    pr.step("ramp",
+            {k + 1, double(k + 1) / sp.i_steps, double(sp.i_steps - k - 1), fmt::format("i = {:g} in {} gradients", sp.i_max, sp.i_steps),
+             {{"i", i}, {"moving", p.moving ? 1.0 : 0.0}, {"lifted_fraction", p.lifted_fraction},
+              {"max_displacement_d_min", p.max_displacement / d_min}, {"dem_steps", double(p.dem_steps)},
+              {"sigma_zz_bottom", p.stress.front().sigma_zz}}},
+            "  i = {:6.3f}: {}  moved {:5.1f}% of grains, max displacement {:.2e} d_min, {} DEM steps, bottom sigma_zz {:.4g} Pa",
+            i, p.moving ? "MOVING" : (p.converged ? "static" : "static (relax cap)"), 100 * p.lifted_fraction,
+            p.max_displacement / d_min, p.dem_steps, p.stress.front().sigma_zz);
+    if (p.lifted_fraction > 0 && std::isnan(R.i_first_grain_motion)) R.i_first_grain_motion = i;
+    if (!p.moving) {
+      R.last_static = sim;
+      R.i_static = i;
+    } else if (R.i_moving < 0) {
+      R.i_moving = i;
+    }
+    R.points.push_back(std::move(p));
+  }
+  return R;
+}
+
+// Stage 5a: the motion onset, refined by bisection between the last static and the first moving
+// gradient; {NaN, NaN} when the ramp never moved the bulk.
+std::pair<double, double> bisect_onset(const Ramp& ramp, RampSweep& sweep, int steps, Progress& pr) {
+  if (!(sweep.i_moving > 0)) return {NAN, NAN};
+  double lo = sweep.i_static, hi = sweep.i_moving;
+  for (int it = 0; it < steps; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    dem::Simulation trial = *sweep.last_static;
+    RampPoint p = ramp.evaluate(trial, mid);
+    pr.step("onset_bisection",
+            {it + 1, double(it + 1) / steps, double(steps - it - 1), fmt::format("{} bisections", steps),
+             {{"i", mid}, {"moving", p.moving ? 1.0 : 0.0}}},
+            "  onset bisection i = {:.4f}: {}", mid, p.moving ? "moving" : "static");
+    if (p.moving) hi = mid;
+    else {
+      lo = mid;
+      sweep.last_static = std::move(trial);
+    }
+  }
+  return {lo, hi};
+}
+
+// Stage 5: the detectors over the ramp, and the classical values and balances they are read
+// against.
+void detect(QuickResult& R, RampSweep sweep, const Ramp& ramp, const QuickSpec& sp, const GrainSet& gs, Progress& pr) {
+  R.ramp = std::move(sweep.points);
+  R.sigma_bottom_0 = R.ramp.front().stress.front().sigma_zz;
+  if (!(R.sigma_bottom_0 > 0)) throw std::runtime_error("no compressive stress at the bottom of the sample at i = 0");
+  const auto [lo, hi] = bisect_onset(ramp, sweep, sp.bisection_steps, pr);
+  R.i_c_motion_bracket_lo = lo;
+  R.i_c_motion_bracket_hi = hi;
+  R.i_c_motion = 0.5 * (lo + hi);
+  if (std::isnan(lo))
+    Progress::warn("no bulk motion up to the ramp's last gradient i = {:g} (more than {:g} % of the grains moving): "
+                   "critical_gradient_motion is null; raise gradient.max (the classical i_c of this sample is {:.3g})",
+                   sp.i_max, 100 * sp.bulk_fraction, (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w);
+  // Linear fits of the normalized slice stresses over the linear part of the ramp: the points at
+  // which the relaxation reached equilibrium. A point that hit the relaxation cap has grains on
+  // the move (the surface's, or a creeping bulk): its stress is a snapshot of a transient.
+  for (auto& p : R.ramp) p.fitted = !p.moving && p.converged;
+  SliceDetectors D = fit_slices(R.ramp, sp.slices, R.sigma_bottom_0);
+  R.fits = std::move(D.fits);
+  R.i_c_intersection = D.intersection;
+  R.i_c_intersection_spread = D.intersection_spread;
+  R.i_c_zero_crossing = D.zero_crossing;
+  R.i_c_zero_crossing_spread = D.zero_crossing_spread;
+  R.i_c_terzaghi = D.terzaghi;
   R.i_c_analytic = (sp.rho_s - sp.rho_w) * (1 - R.porosity_lattice) / sp.rho_w;
   R.i_c_analytic_geometric = (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w;
   R.i_c_force_balance = R.i_ref * R.submerged_weight_sample / R.reference.total[2];
-  R.i_c_assembly_balance = R.i_ref * W_total / R.reference.total[2];
-  {
-    const double d_max = *std::max_element(R.diameters.begin(), R.diameters.end());
-    std::vector<double> fz(N);
-    for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
-    R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, d_max, R.grain_top - d_max, sp.rho_s, sp.rho_w, sp.g,
-                       R.i_ref, R.i_c_intersection);
-  }
-  R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * d_sum / double(N) / sp.nu;
+  R.i_c_assembly_balance = R.i_ref * gs.weight_total / R.reference.total[2];
+  const std::size_t N = gs.d.size();
+  std::vector<double> fz(N);
+  for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
+  R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, gs.d_max, R.grain_top - gs.d_max, sp.rho_s, sp.rho_w, sp.g,
+                     R.i_ref, R.i_c_intersection);
+  R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * gs.d_sum / double(N) / sp.nu;
+}
+
+}  // namespace
+
+QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
+  QuickResult R;
+  const GrainSet gs = grain_set(sp.grains, sp);
+  const std::size_t N = gs.d.size();
+  R.diameters = gs.d;
+  R.submerged_weight = gs.submerged_weight;
+
+  // ---- 1. the sample at rest, and where it ends
+  Stopwatch sw;
+  dem::Simulation sim(std::move(sp.grains), sp.box, sp.law, sp.dem_options);
+  const auto rest = settle_at_rest(sim, gs, sp.relax, pr);
+  R.rest_converged = rest.converged;
+  R.positions = sim.wrapped_positions();
+  std::vector<geometry::Sphere> spheres;
+  for (std::size_t k = 0; k < N; ++k) spheres.push_back({R.positions[k], R.diameters[k] / 2});
+  const SampleGeometry G = measure_sample(spheres, sp.box.lx, sp.box.ly, sp.sample_top);
+  R.area = G.area;
+  R.grain_top = G.grain_top;
+  R.surface = G.surface;
+  R.bulk_porosity = G.bulk_porosity;
+  R.sample_length = G.sample_length;
+  R.solid_above_sample = G.solid_above_sample;
+  R.porosity_geometric = G.porosity_geometric;
+  R.submerged_weight_sample = (sp.rho_s - sp.rho_w) * sp.g * G.solid_volume_sample;
+  add_stage(R, "dem_rest", sw);
+  report_sample(G, sp.sample_top, N, rest.steps, pr);
+
+  // ---- 2. the lattice. The drive (a body force over the slab, which holds every grain) is set so
+  // that the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
+  sw = Stopwatch();
+  const BedLattice lat = bed_lattice(sp.box.lx, sp.box.ly, gs.d_min, R.grain_top, sp.nodes_per_d_min, sp.buffer_nodes);
+  const int n_slab = lat.slab_hi - lat.slab_lo;
+  const Drive drive{sp.rho_w * sp.g, R.sample_length / (n_slab * lat.grid.dx)};
+  FixedBed bed = make_bed(sp, spheres, lat);
+  R.units = bed.units();
+  R.porosity_lattice = lattice_sample_porosity(bed, lat, G, sp.sample_top, gs.d_min, pr);
+  add_stage(R, "lattice", sw);
+
+  // ---- 3. seepage forces at the reference gradient, and the proportionality check
+  sw = Stopwatch();
+  R.i_ref = reference_gradient(sp, bed, n_slab, drive);
+  R.reference = solve_reference(bed, sp, R.i_ref, drive, R.area, pr);
+  if (sp.keep_fields) R.reference_fields = bed.fields();
+  add_stage(R, "lbm_reference", sw);
+  sw = Stopwatch();
+  Linearity lin = check_linearity(bed, sp, R.reference, R.i_ref, drive, gs, pr);
+  R.linearity = std::move(lin.checks);
+  R.linearity_deviation_total = lin.total;
+  R.linearity_deviation_per_grain = lin.per_grain;
+  add_stage(R, "lbm_linearity", sw);
+
+  // ---- 4. the ramp
+  sw = Stopwatch();
+  const Ramp ramp(sp, bed, R.reference, R.i_ref, drive, gs, R.sample_length, pr);
+  RampSweep sweep = sweep_ramp(ramp, sim, sp, gs.d_min, pr);
+  R.i_first_grain_motion = sweep.i_first_grain_motion;
+  add_stage(R, "dem_ramp", sw);
+
+  // ---- 5. detectors
+  sw = Stopwatch();
+  detect(R, std::move(sweep), ramp, sp, gs, pr);
   add_stage(R, "detectors", sw);
   return R;
 }

@@ -21,16 +21,22 @@ namespace qs::coupling {
 
 // Where the sample ends (its length dL from the floor, the length of the hydraulic gradient
 // i = dp / (gamma_w dL) and of the porosity in Terzaghi's i_c = (rho_s - rho_w)(1 - n)/rho_w).
-// A deposited sample has a rough top: grains stand out of it by up to a diameter, and they take
-// much less of the seepage force than of the weight (the fluid passes around their upper halves).
+// The classical i_c is that of a uniform sample; a deposited one is not (a loose floor layer, a
+// rough top whose grains stand out by up to a diameter).
+//   bulk_equivalent (every scene): dL = V_grains / (A (1 - n_bulk)), the uniform sample at the
+//     bulk band's porosity (BulkBand's band: one d_max above the floor to one d_max below the top
+//     of the highest grain) that holds every grain: the Gibbs dividing surface of the solid
+//     fraction profile. The sample's porosity, 1 - V_grains/(A dL), is then the bulk's, and its
+//     whole submerged weight is in the balance, so the classical i_c is both the bulk's and the
+//     whole assembly's. Neither alternative has both: the mean free surface leaves the grains
+//     above it out (3 % of the volume on paper-200), the top of the highest grain puts the loose
+//     top layer into n.
 //   mean_surface: dL = the mean height of the free surface (geometry::surface_profile), as a lab
 //     measures a sample with a rough top; the porosity is that of [0, dL), grains sticking out
-//     above it are outside the sample (the paper's porosity, 0.349 for 200 grains of this size
-//     distribution, is a dense sample's: it cannot include the loose top, where ours is 0.39).
-//   highest_grain: dL = the top of the highest grain, every grain inside the sample; the whole
-//     assembly's weight then balances the seepage force exactly at the classical i_c, and the
-//     slice lines meet 1-5 % below it (five packings) (the bulk carries more than its share of the drop).
-enum class SampleTop { mean_surface, highest_grain };
+//     above it are outside the sample.
+//   highest_grain: dL = the top of the highest grain, every grain inside the sample; the porosity
+//     includes the loose top.
+enum class SampleTop { bulk_equivalent, mean_surface, highest_grain };
 
 inline lbm::SteadyOptions quick_steady_options() {
   lbm::SteadyOptions o;
@@ -49,7 +55,7 @@ struct QuickSpec {
   dem::RelaxCriteria relax;           // per gradient
   double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = 9.81;
   int slices = 5;
-  SampleTop sample_top = SampleTop::mean_surface;
+  SampleTop sample_top = SampleTop::bulk_equivalent;
   // LBM
   double nodes_per_d_min = 8;
   int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
@@ -123,15 +129,14 @@ struct LinearityCheck {
 // (and the floor layer) are more permeable than the bulk, so they take less of the pressure drop
 // than their share of dL, and the bulk's own gradient exceeds the mean gradient dp/(gamma_w dL).
 // The slice lines meet where the bulk layers go quick, so the intersection, read in the mean
-// gradient, falls below the whole-sample classical value by about that ratio: 1.12 with dL to the
-// top of the highest grain (intersection -3.2 % on paper-200), 1.03 with dL to the mean free
-// surface (-0.7 %), whose loose part is then mostly outside dL. BulkBand measures it: the band
-// from one d_max above the floor to one d_max below the top of the highest grain
-// (YADE's band rule, as in reference_cases/yade/packing and the Carman-Kozeny cases; not
-// dem::measure_packing's, which stops d_max below the mean free surface), its geometric porosity (exact sphere-slab volumes), and the
-// band's gradient over the mean gradient, from the reference flow's grain forces (each grain's
-// F_z counted by the fraction of its volume inside the band: in a fixed bed the grains carry the
-// whole pressure-gradient force, sum F_z = G V over any volume).
+// gradient, falls below the whole-sample classical value by about that ratio (docs/results.md
+// has the measured figures). BulkBand measures it: the band from one d_max above the floor to
+// one d_max below the top of the highest grain (YADE's band rule, as in reference_cases/yade/packing
+// and the Carman-Kozeny cases; not dem::measure_packing's, which stops d_max below the mean free
+// surface), its geometric porosity (exact sphere-slab volumes), and the band's gradient over the
+// mean gradient, from the reference flow's grain forces (each grain's F_z counted by the fraction
+// of its volume inside the band: in a fixed bed the grains carry the whole pressure-gradient
+// force, sum F_z = G V over any volume).
 struct BulkBand {
   bool valid = false;           // false when the sample is too thin for a band (z_hi <= z_lo)
   double z_lo = 0, z_hi = 0;    // m
@@ -161,8 +166,11 @@ struct QuickResult {
   geometry::SurfaceProfile surface;    // the free surface of the packing at rest
   bool rest_converged = false;         // the relaxation at i = 0 met its criteria
   double solid_above_sample = 0;       // fraction of the grains' volume above dL
-  double porosity_lattice = 0, porosity_geometric = 0;  // of the sample [0, dL)
-  double submerged_weight_sample = 0;  // N, (rho_s - rho_w) g x the grains' volume inside [0, dL)
+  double bulk_porosity = 0;            // geometric, of BulkBand's band (bulk_equivalent's n)
+  // 1 - (the sample's grains)/(A dL): every grain for bulk_equivalent and highest_grain, the
+  // grains' volume inside [0, dL) for mean_surface
+  double porosity_lattice = 0, porosity_geometric = 0;
+  double submerged_weight_sample = 0;  // N, (rho_s - rho_w) g x the sample's grains' volume
   // flow
   Units units = Units::from_dx_tau(1, 1, 1, 1);
   FixedBedSolution reference;
@@ -189,7 +197,36 @@ struct QuickResult {
   std::vector<Stage> stages;
 };
 
+// The pipeline: the sample at rest and where it ends (measure_sample), the lattice and the
+// fixed bed, the seepage forces at the reference gradient and the proportionality check, the
+// ramp, then the detectors (the motion onset, fit_slices). Each stage's result is a member group
+// of QuickResult.
 QuickResult run_quick_condition(QuickSpec spec, Progress& progress);
+
+// Where a sample at rest ends and what it holds (SampleTop), from its grains alone.
+struct SampleGeometry {
+  double area = 0;                 // m^2, lx ly
+  double grain_top = 0;            // m, top of the highest grain
+  geometry::SurfaceProfile surface;
+  double bulk_porosity = 1;        // geometric, of BulkBand's band; 1 when the sample is too thin for one
+  double sample_length = 0;        // dL, m
+  double solid_above_sample = 0;   // fraction of the grains' volume above dL
+  double solid_volume_sample = 0;  // m^3, the grains the sample counts (QuickResult::porosity_geometric)
+  double porosity_geometric = 0;
+};
+// Throws InputError for bulk_equivalent on a sample too thin for a bulk band.
+SampleGeometry measure_sample(const std::vector<geometry::Sphere>& spheres, double lx, double ly, SampleTop top);
+
+// The slice detectors over a ramp: per slice the line through its normalized stress at the
+// points marked fitted, and from the slices used (stress at rest >= 0.1 of the bottom's) their
+// least-squares intersection and zero-crossing mean, each with its spread; terzaghi is the
+// bottom slice's zero crossing (NaN with fewer than two fitted points).
+struct SliceDetectors {
+  std::vector<SliceFit> fits;
+  double intersection = 0, intersection_spread = 0, zero_crossing = 0, zero_crossing_spread = 0;
+  double terzaghi = std::numeric_limits<double>::quiet_NaN();
+};
+SliceDetectors fit_slices(const std::vector<RampPoint>& ramp, int slices, double sigma_bottom_0);
 
 // The fixed bed's lattice: nodes_per_d_min across d_min, x and y periodic over the box, a slab
 // [0, n_slab dx) holding every grain (n_slab dx >= grain_top) between buffer_nodes (at least 2)

@@ -24,8 +24,9 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   s.gravity = read_gravity(r);
   if (!(s.gravity.g > 0)) r.fail("gravity.g", "must be > 0: the quick condition is a balance against weight");
   s.slices = read_slices(r);
-  s.sample_top = r.choice("sample.top", {"mean_surface", "highest_grain"}, s.sample_top,
-                          {"where the sample ends (its length dL): the mean free surface, as a lab measures it, or the top of the highest grain"});
+  s.sample_top = r.choice("sample.top", {"bulk_equivalent", "mean_surface", "highest_grain"}, s.sample_top,
+                          {"where the sample ends (its length dL): the uniform sample at the bulk porosity holding every grain "
+                           "(the default), the mean free surface, or the top of the highest grain"});
   s.fluid = read_fluid(r);
   s.lattice = read_lattice(r, names);
   // TRT with halfway bounce-back: the steady state does not depend on tau at a fixed Lambda, so

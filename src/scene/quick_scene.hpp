@@ -23,10 +23,10 @@ struct QuickScene {
   RelaxSpec relax;
   GravitySpec gravity;
   SlicesSpec slices;
-  // sample.top: where the sample ends, its length dL from the floor: "mean_surface" (the mean
-  // height of the packing's free surface, as a lab measures a sample with a rough top) or
-  // "highest_grain" (the top of the highest grain: every grain inside)
-  std::string sample_top = "mean_surface";
+  // sample.top: where the sample ends, its length dL from the floor (coupling::SampleTop):
+  // "bulk_equivalent" (the uniform sample at the bulk porosity holding every grain),
+  // "mean_surface" (the mean height of the packing's free surface) or "highest_grain"
+  std::string sample_top = "bulk_equivalent";
   FluidSpec fluid;
   LatticeSpec lattice;
   double nodes_per_d_min = 16;    // lattice.nodes_per_d_min

@@ -21,9 +21,9 @@ nodes_per_d_min = 6
 )";
 }  // namespace
 
-TEST(QuickScene, TheSampleEndsAtTheMeanFreeSurfaceByDefault) {
+TEST(QuickScene, TheSampleIsTheBulkEquivalentByDefault) {
   auto r = Reader::from_string(kBase);
-  EXPECT_EQ(read_quick_scene(r, kNames).sample_top, "mean_surface");
+  EXPECT_EQ(read_quick_scene(r, kNames).sample_top, "bulk_equivalent");
 }
 
 TEST(QuickScene, TheHighestGrainCanEndTheSample) {
