@@ -70,6 +70,21 @@ def _rows(path):
         return list(csv.DictReader(f))
 
 
+def _verified(path):
+    """A stored data file whose sha256 is recorded in the provenance.json beside it (its "outputs"):
+    the path, or a RuntimeError (the case then fails naming it) when the bytes differ or none is
+    recorded."""
+    path = Path(path)
+    prov = path.parent / "provenance.json"
+    want = json.loads(prov.read_text()).get("outputs", {}).get(path.name, {}).get("sha256") if prov.exists() else None
+    if want is None:
+        raise RuntimeError(f"{path}: no sha256 for it in a provenance.json beside it")
+    got = hashlib.sha256(path.read_bytes()).hexdigest()
+    if got != want:
+        raise RuntimeError(f"{path}: sha256 {got[:12]}... differs from its provenance.json's {want[:12]}...: regenerate it")
+    return path
+
+
 def _spheres(path):
     return [{k: float(v) for k, v in r.items()} for r in _rows(path)]
 
@@ -145,7 +160,7 @@ def packing_vs_yade(result, run_dir, args):
         2 N_gg/N: |mean_qs - mean_yade| <= n_sigma * s * sqrt(1/n_qs + 1/n_yade), s = YADE's
         seed-to-seed std (the same protocol and sample size, so the same spread is expected);
       sigma_zz / weight_above per slice = 1 within the DEM equilibrium tolerance, both codes."""
-    ys = json.loads(_path(args.get("yade", "reference_cases/yade/packing/summary.json")).read_text())
+    ys = json.loads(_verified(_path(args.get("yade", "reference_cases/yade/packing/summary.json"))).read_text())
     st = ys["statistics"][args.get("friction_key", "mu0.5")]
     ny = len(st["seeds"])
     nq = int(args.get("n_quicksand", 1))
@@ -182,7 +197,7 @@ def yade_packing_consistency(result, run_dir, args):
     force against the weight, the porosity recomputed here from the stored spheres CSV with the
     band rule against the stored value, and the stored mean/std against the runs."""
     d = _path(args.get("dir", "reference_cases/yade/packing"))
-    ys = json.loads((d / "summary.json").read_text())
+    ys = json.loads(_verified(d / "summary.json").read_text())
     st = ys["statistics"]["mu0.5"]
     eq = float(args.get("equilibrium_tolerance", 1e-3))
     area = float(args["lx"]) * float(args["ly"])
@@ -266,8 +281,8 @@ def pfv_cross_check(result, run_dir, args):
       permeability ratio k_PFV/k_quicksand over the same sample length (PFV's L) against PFV's
       documented over-prediction on random packings: a consistency band, not an accuracy gate."""
     d = _path(args.get("dir", "reference_cases/yade/pfv_flow"))
-    ps = json.loads((d / "summary.json").read_text())
-    pf = {int(r["id"]): r for r in _rows(d / "forces.csv")}
+    ps = json.loads(_verified(d / "summary.json").read_text())
+    pf = {int(r["id"]): r for r in _rows(_verified(d / "forces.csv"))}
     qs = _rows(Path(run_dir) / "forces.csv")
     checks = []
     checks.append(_chk("quicksand |sum F_z - dp A|/(dp A)", result["force_balance_error"], 0.0,
@@ -331,15 +346,26 @@ def bulk_band_line(b):
             f"({100 * b['relative_difference']:+.2f} %)")
 
 
+def _r_squared(pts):
+    xs, ys = zip(*pts)
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxx = sum((x - mx) ** 2 for x in xs)
+    syy = sum((y - my) ** 2 for y in ys)
+    sxy = sum((x - mx) * (y - my) for x, y in pts)
+    return sxy * sxy / (sxx * syy) if sxx > 0 and syy > 0 else 0.0
+
+
 def quick_condition_checks(result, run_dir, args):
-    """The quick-condition pipeline against the momentum balance and Terzaghi's effective stress
-    (tests/integration/check_quick.py's formulas):
+    """The quick-condition pipeline against the momentum balance and Terzaghi's effective stress:
       critical_gradient_force_balance vs critical_gradient_analytic_geometric (tol_balance);
       sigma_zz at i = 0 per slice vs weight_above (stress.csv, slices with weight above > 10 % of
         the bottom's; tol_hydrostatic);
       each used slice's zero crossing vs i_ref W/F_up, the gradient at which the seepage force on
         the material above the slice (slice-averaged, from forces.csv) equals its submerged weight
-        (tol_zero).
+        (tol_zero);
+      tol_linear_r2: each used slice's 1 - R^2 over its fitted points (stress.csv);
+      ensemble: the detectors against the classical value within a stored ensemble's scatter
+        (ensemble_checks).
     The intersection against the classical i_c (lattice porosity, as the paper) is gated only
     when args.tol_classical is given (a sample-size argument), otherwise reported."""
     rd = Path(run_dir)
@@ -365,6 +391,16 @@ def quick_condition_checks(result, run_dir, args):
         checks.append(_chk(f"slice {f['slice']} zero crossing vs effective-stress prediction", f["zero_crossing"],
                            effective_stress_zero(f["z_min"], f["z_max"], forces, i_ref), float(args.get("tol_zero", 0.02)),
                            "Terzaghi with the actual seepage-force distribution; linear elastic DEM response"))
+    if "tol_linear_r2" in args:  # the slices' response to linearly scaled forces is linear elastic
+        for f in result["slice_fits"]:
+            if not f["used"]:
+                continue
+            pts = [(float(r["i"]), float(r["sigma_zz_normalized"])) for r in rows
+                   if int(r["slice"]) == f["slice"] and r["fitted"] == "1"]
+            checks.append(_chk(f"slice {f['slice']} 1 - R^2 of its line over {len(pts)} fitted points",
+                               1.0 - _r_squared(pts), 0.0, float(args["tol_linear_r2"]),
+                               "static points of a linear elastic packing under linearly scaled forces: a line up to "
+                               "the DEM's relaxation tolerance", relative=False))
     bottom = result["slice_fits"][0]["zero_crossing"]
     line = (f"intersection {result['critical_gradient']:.4f} (spread {result.get('critical_gradient_spread')}), bottom slice "
             f"{bottom:.4f}, zero-crossing mean {result.get('critical_gradient_zero_crossing')}, motion "
@@ -403,14 +439,7 @@ def ensemble_checks(result, args):
     classical value, provided the ensemble's mean is itself within two standard errors of it (else
     the offset is systematic: reported as such, and gated at |mean| + k sd). The intersection in the
     mean gradient is reported: it reads the bulk, which carries more than its share of the drop."""
-    path = _path(args["ensemble"])
-    prov = path.parent / "provenance.json"
-    want = json.loads(prov.read_text()).get("outputs", {}).get(path.name, {}).get("sha256") if prov.exists() else None
-    if want is None:
-        raise RuntimeError(f"{path}: no sha256 in a provenance.json beside it (quick_ensemble.py --store writes both)")
-    got = hashlib.sha256(path.read_bytes()).hexdigest()
-    if got != want:
-        raise RuntimeError(f"{path}: sha256 {got[:12]}... differs from its provenance.json's {want[:12]}...")
+    path = _verified(_path(args["ensemble"]))  # quick_ensemble.py --store writes both
     with open(path, newline="") as f:
         rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     k = float(args.get("ensemble_sigmas", 3.0))
@@ -500,8 +529,8 @@ def openfoam_grain_forces(result, run_dir, args):
       (c) force balance sum F_z = dp A: quicksand (result.force_balance_error) and OpenFOAM at
           every stored resolution."""
     d = _path(args.get("dir", "reference_cases/openfoam/packing_forces"))
-    ref = json.loads((d / "summary.json").read_text())
-    of = _rows(d / "forces.csv")
+    ref = json.loads(_verified(d / "summary.json").read_text())
+    of = _rows(_verified(d / "forces.csv"))
     qs = _rows(Path(run_dir) / "forces.csv")
     lx, ly = (float(v) for v in result["geometry"]["box"][:2])
     dpa = float(result["pressure_drop"]) * lx * ly

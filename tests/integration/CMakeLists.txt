@@ -1,12 +1,6 @@
 # Whole scenes through the command line.
-add_test(NAME quick_condition_small COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.py $<TARGET_FILE:quicksand>)
-qs_test_timeout(quick_condition_small 900)
-# Issue 4's small-sample bounds (each slice within 3 % of the classical i_c, the detectors within
-# 5 %) on a homogeneous 30-grain column: the validation case, its checks and tolerances.
-add_test(NAME quick_condition_homogeneous
-         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/run.py --mode quick --bin $<TARGET_FILE:quicksand>
-                 --case "^quick_condition_fcc30$" --out ${CMAKE_CURRENT_BINARY_DIR}/quick_condition_fcc30)
-qs_test_timeout(quick_condition_homogeneous 600)
+# The quick-condition scenes' physics checks (small-30, fcc-30, paper-200) are validation cases
+# (validation/quick_condition_*), which make test runs once, in validate-quick.
 add_subdirectory(stability)
 # Issue 17: the DEM and the LBM forces give the same bits with 1 and 2 threads.
 add_test(NAME determinism_threads COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/determinism/check_threads.py
