@@ -69,103 +69,69 @@ bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRo
   return true;
 }
 
-}  // namespace
-
-RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
-  Stopwatch total;
-  const scene::SchemeNames names = registered_schemes();
-  const auto sc = scene::read_quick_scene(reader, names);
-  reader.finish();
-  Progress progress(opt.quiet);
-  std::vector<coupling::Stage> pre;
-  // null: nothing was deposited (grains from a file); a resumed run reads it from the checkpoint
-  std::optional<bool> deposition_converged;
-
-  // ---- the packing
-  Stopwatch sw;
-  dem::ContactLaw law{sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction,
-                    dem::contact_scheme(sc.contact.scheme), sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
-  dem::SimulationOptions so;
-  so.time_step_fraction = sc.contact.time_step_fraction;
-  so.gravity = sc.gravity.g;
-  const dem::RelaxCriteria crit = relax_criteria(sc.relax);
+// The grains the pipeline starts from: a resumed run's (from its checkpoint), a file's, or a
+// deposition's; deposition_converged is null where nothing was deposited.
+struct StartingGrains {
   dem::Grains grains;
-  const std::vector<io::SphereRow> file_rows = sc.grains_file ? io::read_spheres_csv(*sc.grains_file) : std::vector<io::SphereRow>{};
-  if (sc.grains_file && !file_rows.empty()) {
-    const auto [lo, hi] = std::minmax_element(file_rows.begin(), file_rows.end(), [](const auto& a, const auto& b) { return a.d < b.d; });
-    refuse_implausible_grain_size(reader, lo->d, hi->d, "grains.file", "grains.file");
-  } else if (!sc.grains_file) {
-    refuse_implausible_grain_size(reader, sc.grains.d_min, sc.grains.d_max, "grains.d_min", "grains.d_max");
+  std::optional<bool> deposition_converged;
+};
+
+dem::Grains grains_from_file(const scene::QuickScene& sc, const scene::Reader& reader, const std::vector<io::SphereRow>& rows,
+                             Progress& progress) {
+  dem::Grains grains;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    if (r.z - r.d / 2 < -1e-9 * r.d)
+      throw InputError(fmt::format("{}:{}: grain below the floor z = 0 (z = {:g} m, d = {:g} m)", sc.grains_file->string(),
+                                   k + 2, r.z, r.d));
+    if (r.d > sc.box.lx || r.d > sc.box.ly) reader.fail("box.lx", fmt::format("the box is narrower than grain {} (d = {:g} m)", k, r.d));
+    grains.add(Vec3(r.x, r.y, std::max(r.z, r.d / 2)), r.d, sc.grains.density);
   }
-  if (plan_or_dry_run(sc, file_rows, opt)) return {};
-  QuickCheckpoint ck;
+  // A packing at rest overlaps by its contact force over k_n, far below this for any stiffness
+  // that keeps the grains quasi-rigid; deeper overlaps store enough energy to launch grains.
+  constexpr double kMaxFileOverlap = 0.01;  // of the smaller diameter
+  if (const auto o = dem::deepest_overlap(grains, {sc.box.lx, sc.box.ly}); o && o->fraction > kMaxFileOverlap)
+    reader.fail("grains.file",
+                fmt::format("{}: grains {} and {} (rows {} and {}) overlap by {:.3g} % of the smaller diameter "
+                            "({:.3g} m; at most {:g} % is a packing at rest): check the file's units (metres) and columns x,y,z,d",
+                            sc.grains_file->string(), o->i, o->j, o->i + 2, o->j + 2, 100 * o->fraction, o->depth,
+                            100 * kMaxFileOverlap));
+  progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, rows.size(), sc.grains_file->string());
+  return grains;
+}
+
+StartingGrains starting_grains(const scene::QuickScene& sc, const scene::Reader& reader, const RunOptions& opt,
+                               const std::vector<io::SphereRow>& file_rows, const QuickCheckpoint& ck, Progress& progress) {
+  StartingGrains g;
   if (opt.resume) {
-    ck = read_checkpoint(opt.out_dir);
-    if (ck.scene_digest != reader.text())
-      throw InputError(fmt::format("--resume: the checkpoint in {} was written for another scene or other --set values; "
-                                   "resume with the same scene and --set, or run without --resume",
-                                   opt.out_dir.string()));
-  }
-  // A resume replaces what the interrupted run left (its checkpoint is not among the files cleared).
-  RunOptions claim = opt;
-  claim.overwrite = opt.overwrite || opt.resume;
-  OutputDir out = claim_output(reader, claim);
-  if (opt.resume) {
-    if (ck.deposition_converged >= 0) deposition_converged = ck.deposition_converged == 1;
-    for (std::size_t k = 0; k < ck.d.size(); ++k) grains.add(Vec3(ck.x[k], ck.y[k], ck.z[k]), ck.d[k], sc.grains.density);
+    if (ck.deposition_converged >= 0) g.deposition_converged = ck.deposition_converged == 1;
+    for (std::size_t k = 0; k < ck.d.size(); ++k) g.grains.add(Vec3(ck.x[k], ck.y[k], ck.z[k]), ck.d[k], sc.grains.density);
     progress.line("quick condition '{}': resumed from {} ({} grains{})", sc.name, checkpoint_path(opt.out_dir).string(),
                   ck.d.size(), ck.reference ? fmt::format(", the reference solve at step {}", ck.reference->done) : "");
   } else if (sc.grains_file) {
-    for (std::size_t k = 0; k < file_rows.size(); ++k) {
-      const auto& r = file_rows[k];
-      if (r.z - r.d / 2 < -1e-9 * r.d)
-        throw InputError(fmt::format("{}:{}: grain below the floor z = 0 (z = {:g} m, d = {:g} m)",
-                                     sc.grains_file->string(), k + 2, r.z, r.d));
-      if (r.d > sc.box.lx || r.d > sc.box.ly)
-        reader.fail("box.lx", fmt::format("the box is narrower than grain {} (d = {:g} m)", k, r.d));
-      grains.add(Vec3(r.x, r.y, std::max(r.z, r.d / 2)), r.d, sc.grains.density);
-    }
-    // A packing at rest overlaps by its contact force over k_n, far below this for any stiffness
-    // that keeps the grains quasi-rigid; deeper overlaps store enough energy to launch grains.
-    constexpr double kMaxFileOverlap = 0.01;  // of the smaller diameter
-    if (const auto o = dem::deepest_overlap(grains, {sc.box.lx, sc.box.ly}); o && o->fraction > kMaxFileOverlap)
-      reader.fail("grains.file",
-                  fmt::format("{}: grains {} and {} (rows {} and {}) overlap by {:.3g} % of the smaller diameter "
-                              "({:.3g} m; at most {:g} % is a packing at rest): check the file's units (metres) and columns x,y,z,d",
-                              sc.grains_file->string(), o->i, o->j, o->i + 2, o->j + 2, 100 * o->fraction, o->depth,
-                              100 * kMaxFileOverlap));
-    progress.line("quick condition '{}': {} grains from {} (no deposition)", sc.name, file_rows.size(), sc.grains_file->string());
+    g.grains = grains_from_file(sc, reader, file_rows, progress);
   } else {
     progress.line("quick condition '{}': depositing {} grains ({:g}-{:g} mm, beta {:g}, {:g})", sc.name, sc.grains.count,
                   sc.grains.d_min * 1e3, sc.grains.d_max * 1e3, sc.grains.beta_a, sc.grains.beta_b);
     const auto dep = deposit(sc.grains, sc.box, sc.contact, sc.relax, sc.gravity.g, progress);
     bool settled = true;
     for (const auto& s : dep.stages) settled = settled && s.relax.converged;
-    deposition_converged = settled;
+    g.deposition_converged = settled;
     const auto pos = dep.sim.wrapped_positions();
-    for (std::size_t k = 0; k < pos.size(); ++k) grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
+    for (std::size_t k = 0; k < pos.size(); ++k) g.grains.add(pos[k], dep.sim.grains().d[k], sc.grains.density);
   }
-  if (!opt.resume) {
-    ck.scene_digest = reader.text();
-    for (std::size_t k = 0; k < grains.size(); ++k) {
-      ck.x.push_back(grains.x[k][0]);
-      ck.y.push_back(grains.x[k][1]);
-      ck.z.push_back(grains.x[k][2]);
-      ck.d.push_back(grains.d[k]);
-    }
-    ck.deposition_wall_s = sw.seconds();
-    ck.deposition_converged = deposition_converged ? std::int8_t(*deposition_converged) : std::int8_t(-1);
-    write_checkpoint(opt.out_dir, ck);
-  }
-  pre.push_back({"deposition", ck.deposition_wall_s, peak_memory_mib()});
+  return g;
+}
 
-  // ---- the pipeline
+// The scene's keys as the pipeline's spec (the hooks and the grains are the caller's).
+coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
   coupling::QuickSpec q;
-  q.grains = std::move(grains);
   q.box = {sc.box.lx, sc.box.ly};
-  q.law = law;
-  q.dem_options = so;
-  q.relax = crit;
+  q.law = {sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction,
+           dem::contact_scheme(sc.contact.scheme), sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
+  q.dem_options.time_step_fraction = sc.contact.time_step_fraction;
+  q.dem_options.gravity = sc.gravity.g;
+  q.relax = relax_criteria(sc.relax);
   q.rho_s = sc.grains.density;
   q.rho_w = sc.fluid.density;
   q.nu = sc.fluid.kinematic_viscosity;
@@ -175,7 +141,6 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                  : sc.sample_top == "mean_surface" ? coupling::SampleTop::mean_surface
                                                    : coupling::SampleTop::bulk_equivalent;
   q.nodes_per_d_min = sc.nodes_per_d_min;
-  warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   q.buffer_nodes = sc.buffer_nodes;
   q.schemes = {sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary, sc.lattice.precision};
   q.params.tau = sc.lattice.tau;
@@ -197,44 +162,34 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   q.bisection_steps = sc.bisection_steps;
   q.keep_fields = sc.output.fields;
   q.keep_ramp_grains = sc.output.ramp_series;
-  if (sc.grains.density <= sc.fluid.density)
-    reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
-  const double q_tolerance = q.steady.tolerance;
-  Stopwatch since_save;
-  q.reference_hooks.wanted = [&] { return since_save.seconds() > kCheckpointEverySeconds; };
-  q.reference_hooks.save = [&](const lbm::SteadyCheckpoint& c, bool) {
-    ck.reference = c;
-    write_checkpoint(opt.out_dir, ck);
-    since_save = Stopwatch();
-  };
-  if (ck.reference) q.reference_hooks.resume = &*ck.reference;  // read once, when the solve starts
-  const auto R = coupling::run_quick_condition(std::move(q), progress);
+  return q;
+}
 
-  // ---- files
+// forces.csv, stress.csv, spheres.csv (and their tables); the ParaView files when asked.
+std::vector<Table> write_tables(OutputDir& out, const scene::QuickScene& sc, const coupling::QuickResult& R,
+                                Progress& progress) {
   std::vector<Table> tables;
-  {
-    std::vector<io::SphereRow> rows;
-    for (std::size_t k = 0; k < R.positions.size(); ++k)
-      rows.push_back({R.positions[k][0], R.positions[k][1], R.positions[k][2], R.diameters[k]});
-    Table f{"forces", {"id", "d", "x", "y", "z", "fx", "fy", "fz", "fz_over_weight"}, {}};
-    for (std::size_t k = 0; k < R.positions.size(); ++k) {
-      const auto& F = R.reference.force[k];
-      f.rows.push_back({double(k), R.diameters[k], R.positions[k][0], R.positions[k][1], R.positions[k][2], F[0], F[1],
-                        F[2], F[2] / R.submerged_weight[k]});
-    }
-    Table s{"stress", {"i", "slice", "z_min", "z_max", "sigma_zz", "sigma_zz_normalized", "weight_above", "moving", "fitted"}, {}};
-    for (const auto& p : R.ramp)
-      for (std::size_t k = 0; k < p.stress.size(); ++k)
-        s.rows.push_back({p.i, double(k), p.stress[k].z_min, p.stress[k].z_max, p.stress[k].sigma_zz,
-                          p.stress[k].sigma_zz / R.sigma_bottom_0, p.stress[k].weight_above, p.moving ? 1.0 : 0.0,
-                          p.fitted ? 1.0 : 0.0});
-    tables.push_back(spheres_table("spheres", rows));
-    out.write("spheres.csv", [&](const std::filesystem::path& p) { io::write_spheres_csv(p, rows); });
-    out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, f); });
-    out.write("stress.csv", [&](const std::filesystem::path& p) { write_csv(p, s); });
-    tables.push_back(std::move(f));
-    tables.push_back(std::move(s));
+  std::vector<io::SphereRow> rows;
+  for (std::size_t k = 0; k < R.positions.size(); ++k)
+    rows.push_back({R.positions[k][0], R.positions[k][1], R.positions[k][2], R.diameters[k]});
+  Table f{"forces", {"id", "d", "x", "y", "z", "fx", "fy", "fz", "fz_over_weight"}, {}};
+  for (std::size_t k = 0; k < R.positions.size(); ++k) {
+    const auto& F = R.reference.force[k];
+    f.rows.push_back({double(k), R.diameters[k], R.positions[k][0], R.positions[k][1], R.positions[k][2], F[0], F[1], F[2],
+                      F[2] / R.submerged_weight[k]});
   }
+  Table s{"stress", {"i", "slice", "z_min", "z_max", "sigma_zz", "sigma_zz_normalized", "weight_above", "moving", "fitted"}, {}};
+  for (const auto& p : R.ramp)
+    for (std::size_t k = 0; k < p.stress.size(); ++k)
+      s.rows.push_back({p.i, double(k), p.stress[k].z_min, p.stress[k].z_max, p.stress[k].sigma_zz,
+                        p.stress[k].sigma_zz / R.sigma_bottom_0, p.stress[k].weight_above, p.moving ? 1.0 : 0.0,
+                        p.fitted ? 1.0 : 0.0});
+  tables.push_back(spheres_table("spheres", rows));
+  out.write("spheres.csv", [&](const std::filesystem::path& p) { io::write_spheres_csv(p, rows); });
+  out.write("forces.csv", [&](const std::filesystem::path& p) { write_csv(p, f); });
+  out.write("stress.csv", [&](const std::filesystem::path& p) { write_csv(p, s); });
+  tables.push_back(std::move(f));
+  tables.push_back(std::move(s));
   if (R.reference_fields) {
     write_fields_vti(out, "fields.vti", *R.reference_fields, progress);
     std::vector<double> fz_w(R.positions.size());
@@ -243,13 +198,15 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                      {{"submerged_weight", 1, R.submerged_weight}, {"fz_over_weight", 1, fz_w}}, progress);
   }
   if (sc.output.ramp_series) write_ramp_series(out, R, progress);
-  io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
-  j["resumed"] = opt.resume;
-  // Every stage whose output feeds a result reached its equilibrium, and the ramp reached onset: a
-  // result with converged = false is not a measurement (validation fails such a case whatever its
-  // numbers). Ramp points that neither settled nor moved (creep just before onset: a random
-  // column's surface grains) feed no fit, so they are listed and warned about, not disqualifying;
-  // the slice fits need kMinFittedPoints settled points (a line and one point to check it).
+  return tables;
+}
+
+// Every stage whose output feeds a result reached its equilibrium, and the ramp reached onset: a
+// result with converged = false is not a measurement (validation fails such a case whatever its
+// numbers). Ramp points that neither settled nor moved (creep just before onset: a random
+// column's surface grains) feed no fit, so they are listed and warned about, not disqualifying;
+// the slice fits need kMinFittedPoints settled points (a line and one point to check it).
+void add_convergence(io::Json& j, const coupling::QuickResult& R, std::optional<bool> deposition_converged, Progress& progress) {
   constexpr int kMinFittedPoints = 3;
   int fitted = 0;
   io::Json unsettled = io::Json::array();
@@ -271,6 +228,9 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                       {"onset_reached", onset},
                       {"fitted_points", fitted},
                       {"unsettled_before_onset", unsettled}};
+}
+
+void add_detectors(io::Json& j, const coupling::QuickResult& R) {
   j["critical_gradient"] = R.i_c_intersection;
   j["critical_gradient_spread"] = R.i_c_intersection_spread;
   j["critical_gradient_zero_crossing"] = R.i_c_zero_crossing;
@@ -288,15 +248,17 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["critical_gradient_assembly_balance"] = R.i_c_assembly_balance;
   j["relative_difference"] = (R.i_c_intersection - R.i_c_analytic) / R.i_c_analytic;
   j["relative_difference_geometric"] = (R.i_c_intersection - R.i_c_analytic_geometric) / R.i_c_analytic_geometric;
-  const double bulk_difference = R.bulk.valid ? R.bulk.i_c_local / R.bulk.i_c_analytic - 1 : 0.0;
   if (R.bulk.valid)
     j["bulk_band"] = {{"z_min", R.bulk.z_lo}, {"z_max", R.bulk.z_hi},
                       {"rule", "one d_max above the floor to one d_max below the top of the highest grain"},
                       {"porosity", R.bulk.porosity}, {"gradient_ratio", R.bulk.gradient_ratio},
                       {"critical_gradient_local", R.bulk.i_c_local}, {"critical_gradient_analytic", R.bulk.i_c_analytic},
-                      {"relative_difference", bulk_difference}};
+                      {"relative_difference", R.bulk.i_c_local / R.bulk.i_c_analytic - 1}};
   else
     j["bulk_band"] = nullptr;
+}
+
+void add_sample(io::Json& j, const scene::QuickScene& sc, const coupling::QuickResult& R) {
   j["porosity_lattice"] = R.porosity_lattice;
   j["porosity_geometric"] = R.porosity_geometric;
   j["sample_length"] = R.sample_length;
@@ -313,19 +275,21 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   j["grains"] = R.positions.size();
   j["grains_source"] = sc.grains_file ? sc.grains_file->string() : "deposited (placement " + sc.grains.placement + ")";
   j["contact_scheme"] = sc.contact.scheme;
+}
+
+// The reference flow, the linearity checks, and the stop rule's estimates (null while no decay
+// has been seen: result files hold finite numbers).
+void add_flow(io::Json& j, const scene::QuickScene& sc, const coupling::QuickResult& R) {
+  const auto finite = finite_or_null;
   j["reference_gradient"] = R.i_ref;
   j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
   j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
-  // the stop's estimates are null while no decay has been seen (result files hold finite numbers)
-  const auto finite = finite_or_null;
   io::Json lin = io::Json::array();
   for (const auto& c : R.linearity)
     lin.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio}, {"max_grain_deviation_over_weight", c.max_grain_deviation},
                    {"reynolds", c.reynolds}, {"lbm_steps", c.steps}, {"error_estimate", finite(c.error_estimate)}});
   j["linearity_checks"] = lin;
   const auto& ref = R.reference;
-  double W = 0;
-  for (double w : R.submerged_weight) W += w;
   j["reference_flow"] = {{"gradient_pa_per_m", ref.gradient}, {"pressure_drop", ref.pressure_drop},
                          {"total_force", {ref.total[0], ref.total[1], ref.total[2]}},
                          {"force_balance_error", std::abs(ref.total[2] - ref.pressure_drop * R.area) / (ref.pressure_drop * R.area)},
@@ -343,7 +307,12 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
                                               {"decay_per_window", finite(ref.decay_rate)}, {"window", ref.window},
                                               {"extrapolations", ref.extrapolations},
                                               {"met_by", ref.met_by_jump ? "extrapolation_jump" : "decay"},
-                                              {"tolerance", q_tolerance}}}};
+                                              {"tolerance", sc.flow.tolerance}}}};
+}
+
+void add_ramp(io::Json& j, const coupling::QuickResult& R) {
+  double W = 0;
+  for (double w : R.submerged_weight) W += w;
   j["submerged_weight_total"] = W;
   j["sigma_zz_bottom_at_rest"] = R.sigma_bottom_0;
   io::Json fits = io::Json::array();
@@ -357,6 +326,9 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
     ramp.push_back({{"i", p.i}, {"moving", p.moving}, {"lifted_fraction", p.lifted_fraction}, {"converged", p.converged}, {"fitted", p.fitted}, {"max_displacement", p.max_displacement},
                     {"dem_steps", p.dem_steps}, {"hydrodynamic_force_z", p.total_force_z}});
   j["ramp"] = ramp;
+}
+
+void add_run(io::Json& j, const scene::QuickScene& sc, const coupling::QuickResult& R, const std::vector<coupling::Stage>& pre) {
   j["lattice"] = {{"collision", sc.lattice.collision}, {"tau", sc.lattice.tau}, {"magic", sc.lattice.magic},
                   {"solid_boundary", sc.lattice.solid_boundary}, {"pressure_boundary", sc.lattice.pressure_boundary},
                   {"precision", sc.lattice.precision}, {"nodes_per_d_min", sc.nodes_per_d_min}};
@@ -366,22 +338,102 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   for (const auto& s : R.stages)
     st.push_back({{"name", s.name}, {"wall_time_s", s.wall_time_s}, {"peak_memory_mib", s.peak_memory_mib}});
   j["stages"] = st;
-  j["wall_time_s"] = total.seconds();
-  write_result(out, j);
-  std::filesystem::remove(checkpoint_path(opt.out_dir));  // the run is complete: nothing to resume
+}
+
+void print_summary(const coupling::QuickResult& R, const RunOptions& opt, Progress& progress) {
   progress.line("critical gradient: {:.4f} (intersection, spread {:.4f}), {:.4f} (zero crossing), {:.4f} (motion); "
                 "classical {:.4f} (lattice n = {:.4f}), {:.4f} (geometric n = {:.4f}); intersection/classical - 1 = {:+.2f} %",
                 R.i_c_intersection, R.i_c_intersection_spread, R.i_c_zero_crossing, R.i_c_motion, R.i_c_analytic,
                 R.porosity_lattice, R.i_c_analytic_geometric, R.porosity_geometric,
                 100 * (R.i_c_intersection / R.i_c_analytic - 1));
-  progress.line("  seepage force = submerged weight at i = {:.4f} (the sample's, below dL) and {:.4f} (every grain's)",
+  progress.line("  seepage force = submerged weight at i = {:.4f} (the sample's grains) and {:.4f} (every grain's)",
                 R.i_c_force_balance, R.i_c_assembly_balance);
   if (R.bulk.valid)
     progress.line("  bulk band z = {:.3f}-{:.3f} mm: porosity {:.4f}, its gradient {:.4f} x the mean; intersection in the "
                   "band's gradient {:.4f} vs classical {:.4f} for the band ({:+.2f} %)",
                   R.bulk.z_lo * 1e3, R.bulk.z_hi * 1e3, R.bulk.porosity, R.bulk.gradient_ratio, R.bulk.i_c_local,
-                  R.bulk.i_c_analytic, 100 * bulk_difference);
+                  R.bulk.i_c_analytic, 100 * (R.bulk.i_c_local / R.bulk.i_c_analytic - 1));
   progress.line("  wrote {}", (opt.out_dir / "result.json").string());
+}
+
+}  // namespace
+
+// Read the scene, refuse what cannot run, the starting grains (checkpointed), the pipeline, the
+// files.
+RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
+  Stopwatch total;
+  const scene::SchemeNames names = registered_schemes();
+  const auto sc = scene::read_quick_scene(reader, names);
+  reader.finish();
+  Progress progress(opt.quiet);
+
+  // ---- the packing
+  Stopwatch sw;
+  const std::vector<io::SphereRow> file_rows = sc.grains_file ? io::read_spheres_csv(*sc.grains_file) : std::vector<io::SphereRow>{};
+  if (sc.grains_file && !file_rows.empty()) {
+    const auto [lo, hi] = std::minmax_element(file_rows.begin(), file_rows.end(), [](const auto& a, const auto& b) { return a.d < b.d; });
+    refuse_implausible_grain_size(reader, lo->d, hi->d, "grains.file", "grains.file");
+  } else if (!sc.grains_file) {
+    refuse_implausible_grain_size(reader, sc.grains.d_min, sc.grains.d_max, "grains.d_min", "grains.d_max");
+  }
+  if (plan_or_dry_run(sc, file_rows, opt)) return {};
+  QuickCheckpoint ck;
+  if (opt.resume) {
+    ck = read_checkpoint(opt.out_dir);
+    if (ck.scene_digest != reader.text())
+      throw InputError(fmt::format("--resume: the checkpoint in {} was written for another scene or other --set values; "
+                                   "resume with the same scene and --set, or run without --resume",
+                                   opt.out_dir.string()));
+  }
+  // A resume replaces what the interrupted run left (its checkpoint is not among the files cleared).
+  RunOptions claim = opt;
+  claim.overwrite = opt.overwrite || opt.resume;
+  OutputDir out = claim_output(reader, claim);
+  StartingGrains start = starting_grains(sc, reader, opt, file_rows, ck, progress);
+  if (!opt.resume) {
+    ck.scene_digest = reader.text();
+    for (std::size_t k = 0; k < start.grains.size(); ++k) {
+      ck.x.push_back(start.grains.x[k][0]);
+      ck.y.push_back(start.grains.x[k][1]);
+      ck.z.push_back(start.grains.x[k][2]);
+      ck.d.push_back(start.grains.d[k]);
+    }
+    ck.deposition_wall_s = sw.seconds();
+    ck.deposition_converged = start.deposition_converged ? std::int8_t(*start.deposition_converged) : std::int8_t(-1);
+    write_checkpoint(opt.out_dir, ck);
+  }
+  const std::vector<coupling::Stage> pre{{"deposition", ck.deposition_wall_s, peak_memory_mib()}};
+
+  // ---- the pipeline
+  coupling::QuickSpec q = quick_spec(sc);
+  q.grains = std::move(start.grains);
+  warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
+  if (sc.grains.density <= sc.fluid.density)
+    reader.fail("grains.density", "must exceed fluid.density: grains lighter than water float without seepage");
+  Stopwatch since_save;
+  q.reference_hooks.wanted = [&] { return since_save.seconds() > kCheckpointEverySeconds; };
+  q.reference_hooks.save = [&](const lbm::SteadyCheckpoint& c, bool) {
+    ck.reference = c;
+    write_checkpoint(opt.out_dir, ck);
+    since_save = Stopwatch();
+  };
+  if (ck.reference) q.reference_hooks.resume = &*ck.reference;  // read once, when the solve starts
+  const auto R = coupling::run_quick_condition(std::move(q), progress);
+
+  // ---- files
+  std::vector<Table> tables = write_tables(out, sc, R, progress);
+  io::Json j = result_header("quick_condition", sc.name, opt, sc.lattice.precision);
+  j["resumed"] = opt.resume;
+  add_convergence(j, R, start.deposition_converged, progress);
+  add_detectors(j, R);
+  add_sample(j, sc, R);
+  add_flow(j, sc, R);
+  add_ramp(j, R);
+  add_run(j, sc, R, pre);
+  j["wall_time_s"] = total.seconds();
+  write_result(out, j);
+  std::filesystem::remove(checkpoint_path(opt.out_dir));  // the run is complete: nothing to resume
+  print_summary(R, opt, progress);
   return {std::move(j), std::move(tables)};
 }
 
