@@ -8,6 +8,8 @@ import hashlib
 import math
 from pathlib import Path
 
+import qsrun  # the harness's shared constants
+
 
 def _profile(run_dir):
     with open(Path(run_dir) / "profile.csv", newline="") as f:
@@ -381,7 +383,7 @@ def quick_condition_checks(result, run_dir, args):
     w0 = float(rest[0]["weight_above"])
     for r in rest:
         w = float(r["weight_above"])
-        if w > 0.1 * w0:
+        if w > qsrun.USED_SLICE_STRESS * w0:
             checks.append(_chk(f"slice {r['slice']} sigma_zz/weight_above at i = 0", float(r["sigma_zz"]), w,
                                float(args.get("tol_hydrostatic", 0.02)), "DEM static equilibrium (periodic sides)"))
     i_ref = result["reference_gradient"]

@@ -33,6 +33,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import qsrun
+
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "scenes/quick/fcc-30.toml"
 GENERATOR = ROOT / "scenes/quick/make_fcc_column.py"
@@ -87,14 +89,13 @@ def main():
                        capture_output=True)
         run_dir = runs / f"L{n}"
         # LBM steps grow with the column (the pressure diffuses over its height): 60 layers need ~6e4.
-        cmd = [a.bin, "run", str(SCENE), "--out", str(run_dir), "--quiet", "--overwrite", "--set", f"grains.file={grains}",
-               "--set", f"flow.max_steps={max(100000, 2000 * n)}"]
+        sets = [f"grains.file={grains}", f"flow.max_steps={max(100000, 2000 * n)}"]
         done = run_dir / "result.json"
         if a.reuse and done.is_file() and json.loads(done.read_text()).get("grains") == 2 * n:
             print(f"  {n} layers: reusing {done}", file=sys.stderr)
         else:
-            r = subprocess.run(cmd, capture_output=True, text=True)
-            if r.returncode != 0:
+            r = qsrun.run(a.bin, SCENE, run_dir, sets)
+            if not r.ok:
                 sys.exit(f"{n} layers: exit {r.returncode}\n{r.stderr}")
         j = json.loads(done.read_text())
         if not j["reference_flow"]["converged"]:

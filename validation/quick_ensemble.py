@@ -28,10 +28,11 @@ import argparse
 import csv
 import json
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
+
+import qsrun
 
 ROOT = Path(__file__).resolve().parents[1]
 TOPS = ("bulk_equivalent", "mean_surface", "highest_grain")
@@ -92,14 +93,11 @@ def main():
         for top in tops:
             run_dir = out / f"{stem}_runs" / f"seed{seed}_{top}"
             t0 = time.time()
-            cmd = [a.bin, "run", a.scene, "--out", str(run_dir), "--quiet", "--overwrite", "--set", f"grains.seed={seed}",
-                   "--set", f"sample.top={top}", "--set", f"lattice.nodes_per_d_min={a.nodes:g}"]
-            for kv in a.set:
-                cmd += ["--set", kv]
-            r = subprocess.run(cmd, capture_output=True, text=True)
-            if r.returncode != 0:
+            r = qsrun.run(a.bin, a.scene, run_dir, [f"grains.seed={seed}", f"sample.top={top}",
+                                                     f"lattice.nodes_per_d_min={a.nodes:g}"] + a.set)
+            if not r.ok:
                 sys.exit(f"seed {seed}, {top}: exit {r.returncode}\n{r.stderr}")
-            j = json.loads((run_dir / "result.json").read_text())
+            j = r.result()
             ic = j["critical_gradient_analytic"]
             row = {"seed": seed, "sample_top": top, "sample_length_m": j["sample_length"],
                    "porosity_lattice": j["porosity_lattice"], "classical": ic,
@@ -149,10 +147,8 @@ def store(path, rows, argv):
     skips them), and provenance.json beside it records its sha256, which the harness checks."""
     import datetime
     import hashlib
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", "HEAD"], capture_output=True,
-                            text=True).stdout.strip() or "unknown"
-    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                           text=True).stdout.strip()
+    commit = (qsrun.git(["rev-parse", "--short=12", "HEAD"]) or "").strip() or "unknown"
+    dirty = (qsrun.git(["status", "--porcelain", "--untracked-files=no"]) or "").strip()
     cmd = " ".join(["validation/quick_ensemble.py"] + [x if not x.startswith(str(ROOT)) else str(Path(x).relative_to(ROOT))
                                                        for x in argv[1:]])
     path.parent.mkdir(parents=True, exist_ok=True)

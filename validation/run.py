@@ -15,11 +15,9 @@ import csv
 import datetime
 import json
 import math
-import os
 import re
 import shutil
 import socket
-import subprocess
 import sys
 import time
 import tomllib
@@ -29,6 +27,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 import metrics  # noqa: E402
+import qsrun  # noqa: E402
 
 
 class CaseError(Exception):
@@ -49,13 +48,6 @@ def toml_literal(v):
     if isinstance(v, list):
         return "[" + ", ".join(toml_literal(x) for x in v) + "]"
     raise CaseError(f"cannot pass {v!r} to --set")
-
-
-def set_args(overrides):
-    out = []
-    for k, v in overrides.items():
-        out += ["--set", f"{k}={toml_literal(v)}"]
-    return out
 
 
 def resolve(case_dir, p):
@@ -133,17 +125,15 @@ def log(msg):
 # the solver
 
 class Solver:
-    # a case's timeout_s is for a Release build; sanitizer builds set the factor (make test-sanitize)
-    TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))
+    # a case's timeout_s is for a Release build: qsrun scales it (QS_TIMEOUT_SCALE)
 
     def __init__(self, binary, extra_sets=()):
         self.bin = str(binary)
         self.extra_sets = list(extra_sets)  # --set KEY=VALUE of the harness: after every case's own
 
     def schemes(self):
-        p = subprocess.run([self.bin, "schemes", "--json"], capture_output=True, text=True,
-                           timeout=60 * self.TIME_SCALE)
-        if p.returncode != 0:
+        p = qsrun.call(self.bin, ["schemes", "--json"], timeout=60)
+        if not p.ok:
             raise CaseError(f"{self.bin} schemes --json: exit status {p.returncode}: {p.stderr.strip()}")
         return parse_cards(p.stdout)
 
@@ -157,21 +147,12 @@ class Solver:
                     continue
                 shutil.rmtree(p) if p.is_dir() else p.unlink()
         out_dir.mkdir(parents=True, exist_ok=True)
-        cmd = [self.bin, "run", str(scene), "--out", str(out_dir), "--quiet", "--overwrite"] + set_args(overrides)
-        for kv in self.extra_sets:
-            cmd += ["--set", kv]
-        (out_dir / "command.txt").write_text(" ".join(cmd) + "\n")
-        t0 = time.monotonic()
-        timeout = timeout * self.TIME_SCALE
-        try:
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-            rc, err = p.returncode, p.stderr
-        except subprocess.TimeoutExpired as e:
-            rc, err = "timeout", (e.stderr or b"").decode(errors="replace") if isinstance(e.stderr, bytes) else (e.stderr or "")
-            err += f"\n(harness: killed after {timeout} s)"
-        wall = time.monotonic() - t0
-        (out_dir / "stderr.txt").write_text(err)
-        return rc, err, wall
+        sets = [f"{k}={toml_literal(v)}" for k, v in overrides.items()] + self.extra_sets
+        args = qsrun.run_args(scene, out_dir, sets)
+        (out_dir / "command.txt").write_text(" ".join([self.bin] + args) + "\n")
+        p = qsrun.call(self.bin, args, timeout=timeout, out=out_dir)
+        (out_dir / "stderr.txt").write_text(p.stderr)
+        return p.returncode, p.stderr, p.wall_s
 
 
 # ---------------------------------------------------------------------------------------------
@@ -564,11 +545,7 @@ def discover():
 
 
 def git_commit():
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,
-                              timeout=30).stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
+    return (qsrun.git(["rev-parse", "--short", "HEAD"]) or "").strip() or "unknown"
 
 
 def print_table(rows):
@@ -624,7 +601,7 @@ def main(argv=None):
     out.mkdir(parents=True, exist_ok=True)
     try:
         registry = solver.schemes()
-    except (CaseError, OSError, subprocess.SubprocessError) as e:
+    except (CaseError, OSError) as e:
         print(f"validation: {e}", file=sys.stderr)
         return 2
 

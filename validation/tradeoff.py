@@ -32,15 +32,13 @@ import argparse
 import csv
 import itertools
 import json
-import subprocess
 import sys
-import time
 from pathlib import Path
 
+import qsrun
+
 ROOT = Path(__file__).resolve().parents[1]
-ZH_CSV = ROOT / "reference_cases" / "literature" / "zick-homsy-1982-simple-cubic.csv"
-with open(ZH_CSV, newline="") as _f:  # Zick & Homsy 1982, Table 2: K by solid fraction (source line '#')
-    ZH = {float(r["solid_fraction"]): float(r["K"]) for r in csv.DictReader(l for l in _f if not l.startswith("#"))}
+ZH = qsrun.zick_homsy()  # Zick & Homsy 1982, Table 2: K by solid fraction
 COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
         "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value"]
 
@@ -48,15 +46,11 @@ COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter"
 def run(binary, scene, sets, out, tol_key, steps_key, max_steps, tol):
     # One steady tolerance for both precisions: with population shifting (the arrays hold
     # f - w rho0) float converges to 1e-8 like double (tests/unit/lbm/test_float_shift.cpp).
-    cmd = [binary, "run", str(ROOT / scene), "--out", str(out), "--quiet", "--overwrite",
-           "--set", f"{tol_key}={tol}", "--set", f"{steps_key}={max_steps}"]
-    cmd += [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
-    t0 = time.monotonic()
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    wall = time.monotonic() - t0
-    if r.returncode != 0:
-        return None, wall, r.stderr.strip().splitlines()[-1] if r.stderr else "failed"
-    return json.loads((out / "result.json").read_text()), wall, ""
+    r = qsrun.run(binary, ROOT / scene, out, [f"{tol_key}={tol}", f"{steps_key}={max_steps}"]
+                  + [f"{k}={v}" for k, v in sets.items()])
+    if not r.ok:
+        return None, r.wall_s, r.last_line() or "failed"
+    return r.result(), r.wall_s, ""
 
 
 def summarize(rows):

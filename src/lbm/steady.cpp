@@ -283,15 +283,59 @@ SteadyOutlook outlook(const SteadyReport& r, const SteadyOptions& o, long window
   if (std::isfinite(out.steps_left)) out.steps_left = std::min(out.steps_left, double(o.max_steps - done));
   return out;
 }
+
+// The window: the option's, or twice the longest box edge (a sound crossing), at least 50. Even:
+// the forces carry a mode that flips sign every step and decays at ~1e-4 per step (1e-2 of the
+// worst grain's force after 20 000 steps on the paper scene at tau 1), so windows of an odd length
+// never see a steady state and an extrapolation over them converges to a wrong one.
+long steady_window(const SteadyOptions& o, const Topology& t) {
+  long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
+  return window + window % 2;
+}
+
+void refuse_divergence(const FlowSolver& s, const Health& h) {
+  if (h.ok) return;
+  const auto& x = s.topology().coord(h.bad_node);
+  throw DivergenceError(fmt::format(
+      "at step {} the state left the valid range at cell ({}, {}, {}) (rho in [{:.4g}, {:.4g}], max |u| = {:.3g} "
+      "lattice units); lower the pressure drop or body force (Mach), raise lattice.tau, or refine the lattice",
+      s.steps_done(), x[0], x[1], x[2], h.rho_min, h.rho_max, h.u_max));
+}
+
+SteadyCheckpoint make_checkpoint(const FlowSolver& s, long done, const SteadyMonitor& mon, const SteadyExtrapolation& ex,
+                                 double settled) {
+  SteadyCheckpoint c;
+  s.populations(c.populations);
+  c.solver_steps = s.steps_done();
+  c.done = done;
+  c.monitor = mon.state();
+  c.extrapolation_states = ex.held();
+  c.extrapolations = ex.applied();
+  c.extrapolation_windows = ex.windows_since();
+  c.settled_decay = settled;
+  return c;
+}
+
+// A solve met by a jump: the monitor restarted there, so the estimate is the jump's change times
+// kJumpSafety / kSafety (both ways of meeting the rule then read kSafety x estimate < tolerance),
+// and the residuals and decay are those of the window before the jump (the restarted monitor has
+// seen none).
+void report_jump(SteadyReport& r, const SteadyReport& last_window, const SteadyExtrapolation& ex) {
+  r.met_by_jump = true;
+  r.residual = last_window.residual;
+  r.velocity_residual = last_window.velocity_residual;
+  r.force_residual = last_window.force_residual;
+  r.decay_rate = last_window.decay_rate;
+  r.geometric = last_window.geometric;
+  r.total_force_error = ex.last_jump()[0] * kJumpSafety / kSafety;
+  r.object_force_error = ex.last_jump()[1] * kJumpSafety / kSafety;
+  r.velocity_error = ex.last_jump()[2] * kJumpSafety / kSafety;
+  r.error_estimate = std::max({r.total_force_error, r.object_force_error, r.velocity_error});
+}
 }  // namespace
 
 SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress, const SteadyHooks& hooks) {
-  const auto& t = s.topology();
-  // Even: the forces carry a mode that flips sign every step and decays at ~1e-4 per step (1e-2 of
-  // the worst grain's force after 20 000 steps on the paper scene at tau 1), so windows of an odd
-  // length never see a steady state and an extrapolation over them converges to a wrong one.
-  long window = o.check_every > 0 ? o.check_every : std::max<long>(50, 2L * std::max({t.nx(), t.ny(), t.nz()}));
-  window += window % 2;
+  const long window = steady_window(o, s.topology());
   SteadyMonitor mon(o);
   bool converged = false;
   long done = 0;
@@ -311,18 +355,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     ex.start(s);
   }
   const long entry_steps = s.steps_done();
-  const auto checkpoint = [&] {
-    SteadyCheckpoint c;
-    s.populations(c.populations);
-    c.solver_steps = s.steps_done();
-    c.done = done;
-    c.monitor = mon.state();
-    c.extrapolation_states = ex.held();
-    c.extrapolations = ex.applied();
-    c.extrapolation_windows = ex.windows_since();
-    c.settled_decay = settled;
-    return c;
-  };
+  const auto checkpoint = [&] { return make_checkpoint(s, done, mon, ex, settled); };
   double sweep_s = 0;  // in step() only: the kernel's rate apart from the monitor and the extrapolation
   while (done < o.max_steps) {
     const long n = std::min(window, o.max_steps - done);
@@ -331,13 +364,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     sweep_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     done += n;
     const Health h = s.health();
-    if (!h.ok) {
-      const auto& x = t.coord(h.bad_node);
-      throw DivergenceError(fmt::format(
-          "at step {} the state left the valid range at cell ({}, {}, {}) (rho in [{:.4g}, {:.4g}], max |u| = {:.3g} "
-          "lattice units); lower the pressure drop or body force (Mach), raise lattice.tau, or refine the lattice",
-          s.steps_done(), x[0], x[1], x[2], h.rho_min, h.rho_max, h.u_max));
-    }
+    refuse_divergence(s, h);
     bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
     const SteadyReport seen = mon.report();  // this window's, before an extrapolation restarts the monitor
     last_window = seen;
@@ -365,20 +392,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   SteadyReport r = mon.report();
   r.converged = converged;
   r.extrapolations = ex.applied();
-  if (jump_met) {  // the monitor restarted at the jump: the estimate is the jump's change times
-    // kJumpSafety / kSafety, so that both ways of meeting the rule read kSafety x estimate < tolerance
-    r.met_by_jump = true;
-    // the residuals and decay of the window before the jump (the restarted monitor has seen none)
-    r.residual = last_window.residual;
-    r.velocity_residual = last_window.velocity_residual;
-    r.force_residual = last_window.force_residual;
-    r.decay_rate = last_window.decay_rate;
-    r.geometric = last_window.geometric;
-    r.total_force_error = ex.last_jump()[0] * kJumpSafety / kSafety;
-    r.object_force_error = ex.last_jump()[1] * kJumpSafety / kSafety;
-    r.velocity_error = ex.last_jump()[2] * kJumpSafety / kSafety;
-    r.error_estimate = std::max({r.total_force_error, r.object_force_error, r.velocity_error});
-  }
+  if (jump_met) report_jump(r, last_window, ex);
   r.window = window;
   r.steps = s.steps_done();
   r.steps_run = s.steps_done() - entry_steps;

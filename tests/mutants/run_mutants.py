@@ -9,26 +9,20 @@ usage: run_mutants.py --bin-dir BUILD/bin --extra QUICKSAND_EXTRA_SCHEME [--tabl
 """
 import argparse
 import json
-import os
 import re
-import subprocess
 import sys
-import time
 import tomllib
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
-RUN = ROOT / "validation" / "run.py"
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+sys.path.insert(0, str(ROOT / "validation"))
+import qsrun  # noqa: E402
 
 
 def harness(binary, args, cases, out):
-    cmd = ["/usr/bin/python3", str(RUN), "--mode", "quick", "--bin", str(binary), "--case", cases, "--out", str(out)]
-    cmd += args
-    t0 = time.monotonic()
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=1800 * TIME_SCALE)
-    wall = time.monotonic() - t0
+    p = qsrun.harness(["--mode", "quick", "--bin", binary, "--case", cases, "--out", out, *args], timeout=1800)
+    wall = p.wall_s
     failed = []
     s = out / "summary.json"
     if s.exists():

@@ -9,9 +9,11 @@ Lists the tracked files with git where the tree is a checkout, else every file u
 """
 import os
 import re
-import subprocess
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "validation"))
+import qsrun  # noqa: E402
 
 # Split so that this file does not match itself.
 SIBLING = re.escape("../" + "shared")
@@ -24,15 +26,14 @@ SKIP_DIRS = {".git", "build", "out", "__pycache__"}
 
 
 def tracked(root):
-    try:
-        out = subprocess.run(["git", "-C", str(root), "ls-files", "-z"], capture_output=True, check=True).stdout
-        return [root / p for p in out.decode().split("\0") if p]
-    except (OSError, subprocess.CalledProcessError):
-        files = []
-        for d, dirs, names in os.walk(root):
-            dirs[:] = [x for x in dirs if x not in SKIP_DIRS and not x.startswith("build")]
-            files += [Path(d) / n for n in names]
-        return files
+    out = qsrun.git(["ls-files", "-z"], root)
+    if out is not None:
+        return [root / p for p in out.split("\0") if p]
+    files = []  # not a checkout (or no git): every file
+    for d, dirs, names in os.walk(root):
+        dirs[:] = [x for x in dirs if x not in SKIP_DIRS and not x.startswith("build")]
+        files += [Path(d) / n for n in names]
+    return files
 
 
 def main():

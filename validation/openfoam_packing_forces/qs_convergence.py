@@ -11,13 +11,14 @@ import argparse
 import csv
 import json
 import math
-import os
-import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+import qsrun  # noqa: E402
 REF = HERE.parents[1] / "reference_cases" / "openfoam" / "packing_forces"
 
 ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -31,9 +32,10 @@ F = []
 for n in ns:
     d = Path(a.out) / f"n{n:g}_{a.scheme}"
     if not (d / "result.json").exists() or not json.loads((d / "result.json").read_text()).get("complete", True):
-        subprocess.run([a.bin, "run", str(HERE / "scene.toml"), "--out", str(d), "--overwrite", "--quiet",
-                        "--set", f"lattice.nodes_per_d_min={n:g}", "--set", f'lattice.solid_boundary="{a.scheme}"'],
-                       check=True, env=dict(os.environ))
+        r = qsrun.run(a.bin, HERE / "scene.toml", d, [f"lattice.nodes_per_d_min={n:g}",
+                                                      f'lattice.solid_boundary="{a.scheme}"'], check=True)
+        sys.stdout.write(r.stdout)  # what the solver printed (its warnings), as when it wrote to the terminal
+        sys.stderr.write(r.stderr)
     r = json.loads((d / "result.json").read_text())
     dpa = r["pressure_drop"] * r["geometry"]["box"][0] * r["geometry"]["box"][1]
     rows = list(csv.DictReader(open(d / "forces.csv", newline="")))

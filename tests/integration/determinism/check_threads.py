@@ -10,26 +10,23 @@ exchange sums links serially. The figures that go through an OpenMP reduction (t
 mean velocity, hence permeability and the steady residual) may differ in the last bits: they
 are bounded by 1e-12 relative (a sum of ~1e5 terms reordered moves it by ~1e5 eps at most).
 """
-import json
-import os
 import random
-import subprocess
 import sys
 from pathlib import Path
 
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
-
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[2] / "validation"))
+import qsrun  # noqa: E402
+
 REORDERED_SUM = 1e-12
 
 
 def run(qs, scene, out, threads, extra=()):
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_DYNAMIC="false")
-    cmd = [qs, "run", str(scene), "--out", str(out), "--quiet", "--overwrite", *extra]
-    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900 * TIME_SCALE)
-    if p.returncode != 0:
-        sys.exit(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
-    return json.loads((out / "result.json").read_text())
+    p = qsrun.run(qs, scene, out, args=extra, env={"OMP_NUM_THREADS": str(threads), "OMP_DYNAMIC": "false"},
+                  timeout=900)
+    if not p.ok:
+        sys.exit(f"{' '.join(p.cmd)}: exit {p.returncode}: {p.stderr.strip()}")
+    return p.result()
 
 
 def spheres(path, n=48, count=60, seed=3):

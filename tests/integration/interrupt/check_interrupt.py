@@ -6,14 +6,13 @@ usage: check_interrupt.py QUICKSAND OUT_DIR"""
 import json
 import pathlib
 import signal
-import subprocess
 import sys
 import time
-import os
-
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(ROOT / "validation"))
+import qsrun  # noqa: E402
+
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
 failures = 0
 
@@ -24,8 +23,8 @@ def interrupt(name, scene, sig, marker, sets=()):
     d = out / name
     d.mkdir(parents=True, exist_ok=True)
     (d / "result.json").unlink(missing_ok=True)
-    cmd = [qs, "run", str(scene), "--out", str(d), "--overwrite"] + [a for s in sets for a in ("--set", s)]
-    p = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+    # its own process: its progress lines are read as they come, and it is sent sig
+    p = qsrun.start(qs, qsrun.run_args(scene, d, sets, quiet=False))
     seen, t0 = [], time.monotonic()
     for line in p.stderr:
         seen.append(line)
@@ -34,7 +33,7 @@ def interrupt(name, scene, sig, marker, sets=()):
             p.send_signal(sig)
             break
     rest = p.stderr.read()
-    rc = p.wait(timeout=60 * TIME_SCALE)
+    rc = p.wait(timeout=qsrun.scaled(60))
     want = 128 + sig
     ok = rc == want and (d / "result.json").exists()
     j = json.loads((d / "result.json").read_text()) if (d / "result.json").exists() else {}

@@ -7,26 +7,23 @@ usage: check_resume.py QUICKSAND OUT_DIR"""
 import json
 import pathlib
 import signal
-import subprocess
 import sys
-import time
-import os
-
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(ROOT / "validation"))
+import qsrun  # noqa: E402
+
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
 SCENE = ROOT / "scenes/quick/small-30.toml"
 # 10 nodes per d_min: the extrapolated solve (issue 14) is over in ~1 s at the scene's 6
-SETS = ["--set", "flow.tolerance=1e-7", "--set", "gradient.steps=6", "--set", "lattice.nodes_per_d_min=10"]
+SETS = ["flow.tolerance=1e-7", "gradient.steps=6", "lattice.nodes_per_d_min=10"]
 # what differs by design: timings, and the record of the resume itself (checked below)
 TIMING = {"wall_time_s", "peak_memory_mib", "resumed", "lbm_steps_this_run", "resumed_at_step", "command"}
 
 
 def run(d, *extra):
     d.mkdir(parents=True, exist_ok=True)
-    p = subprocess.run([qs, "run", str(SCENE), "--out", str(d), "--quiet", "--overwrite", *SETS, *extra], capture_output=True, text=True,
-                       timeout=600 * TIME_SCALE)
+    p = qsrun.run(qs, SCENE, d, SETS, args=extra, timeout=600)
     return p.returncode, p.stderr
 
 
@@ -48,7 +45,8 @@ cut = out / "interrupted"
 cut.mkdir(parents=True, exist_ok=True)
 for f in cut.iterdir():
     f.unlink()
-p = subprocess.Popen([qs, "run", str(SCENE), "--out", str(cut), "--overwrite", *SETS], stderr=subprocess.PIPE, text=True)
+# its own process: its progress lines are read as they come, and it is sent SIGTERM
+p = qsrun.start(qs, qsrun.run_args(SCENE, cut, SETS, quiet=False))
 steps_at_cut, ticks = None, 0
 for line in p.stderr:
     if "lbm step" in line:  # progress ticks inside the reference solve, a second apart: the second
@@ -58,7 +56,7 @@ for line in p.stderr:
             p.send_signal(signal.SIGTERM)
             break
 rest = p.stderr.read()
-rc = p.wait(timeout=60 * TIME_SCALE)
+rc = p.wait(timeout=qsrun.scaled(60))
 has_ck = (cut / "checkpoint.bin").exists()
 print(f"{'PASS' if rc == 143 and has_ck else 'FAIL'} interrupted in the reference solve near step {steps_at_cut}: "
       f"exit {rc}, checkpoint {'written' if has_ck else 'MISSING'}")

@@ -4,13 +4,15 @@ reference is generated from the scene readers, and this fails as soon as the com
     check_reference.py QUICKSAND ROOT
 """
 import difflib
-import subprocess
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "validation"))
+import qsrun  # noqa: E402
+
 binary, root = sys.argv[1], Path(sys.argv[2])
 page = root / "docs" / "scene-reference.md"
-now = subprocess.run([binary, "keys", "--markdown"], check=True, capture_output=True, text=True).stdout
+now = qsrun.call(binary, ["keys", "--markdown"], check=True).stdout
 committed = page.read_text() if page.exists() else ""
 if now != committed:
     sys.stdout.writelines(difflib.unified_diff(committed.splitlines(True), now.splitlines(True),

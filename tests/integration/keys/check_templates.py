@@ -4,34 +4,31 @@ Also `quicksand keys KIND` lists every key that the template names.
 
     check_templates.py QUICKSAND WORKDIR
 """
-import json
 import re
 import shutil
-import subprocess
 import sys
-import time
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "validation"))
+import qsrun  # noqa: E402
 
 binary, work = sys.argv[1], Path(sys.argv[2])
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
 failed = []
 for kind in ("flow", "packing", "quick_condition"):
-    text = subprocess.run([binary, "template", kind], check=True, capture_output=True, text=True).stdout
+    text = qsrun.call(binary, ["template", kind], check=True).stdout
     scene = work / f"{kind}.toml"
     scene.write_text(text)
-    t0 = time.monotonic()
-    p = subprocess.run([binary, "run", str(scene), "--out", str(work / kind), "--quiet"], capture_output=True, text=True)
-    wall = time.monotonic() - t0
-    ok = p.returncode == 0 and (work / kind / "result.json").is_file()
+    p = qsrun.run(binary, scene, work / kind, overwrite=False)  # a fresh folder: no --overwrite
+    ok = p.ok and (work / kind / "result.json").is_file()
     if ok:
-        r = json.loads((work / kind / "result.json").read_text())
-        ok = r["kind"] == kind
-    print(f"{kind}: template {'runs' if ok else 'FAILS'} ({wall:.1f} s){'' if ok else ': ' + p.stderr.strip()}")
+        ok = p.result()["kind"] == kind
+    print(f"{kind}: template {'runs' if ok else 'FAILS'} ({p.wall_s:.1f} s){'' if ok else ': ' + p.stderr.strip()}")
     if not ok:
         failed.append(kind)
     # Every key the template gives or comments out is one `quicksand keys` documents.
-    keys = subprocess.run([binary, "keys", kind], check=True, capture_output=True, text=True).stdout
+    keys = qsrun.call(binary, ["keys", kind], check=True).stdout
     listed = {line.split()[0] for line in keys.splitlines() if line and not line.startswith((" ", "kind = "))}
     section = ""
     for line in text.splitlines():

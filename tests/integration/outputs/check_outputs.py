@@ -13,20 +13,18 @@
     check_outputs.py QUICKSAND ROOT WORKDIR
 """
 import json
-import os
-import re
 import shutil
-import subprocess
 import sys
 import tomllib
 from pathlib import Path
 
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "validation"))
+import qsrun  # noqa: E402
 
 binary, root, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
-ENV = dict(os.environ, OMP_NUM_THREADS="2")
+ENV = {"OMP_NUM_THREADS": "2"}
 # What measures the run rather than its result, and what says where it came from.
 PROVENANCE = {"scene", "command", "wall_time_s", "stages", "mlups", "mlups_sweep", "peak_memory_mib"}
 failures = []
@@ -39,7 +37,7 @@ def check(ok, what):
 
 
 def run(args, cwd=work):
-    return subprocess.run([binary, "run", *args], cwd=cwd, env=ENV, capture_output=True, text=True, timeout=600 * TIME_SCALE)
+    return qsrun.call(binary, ["run", *args], cwd=cwd, env=ENV, timeout=600)
 
 
 def figures(j):
@@ -80,7 +78,7 @@ out = work / "sc"
 p = run(["sc.toml", "--out", "sc", "--set", "lattice.tau=0.8"])
 check(p.returncode == 0, f"flow run ({p.stderr.strip()[:200]})")
 j = json.loads((out / "result.json").read_text())
-version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout
+version = qsrun.call(binary, ["--version"]).stdout
 check(j["scene"] == str(scene.resolve()), f"scene path absolute: {j['scene']}")
 check(j["command"].endswith("run sc.toml --out sc --set lattice.tau=0.8"), f"command line: {j['command']}")
 check(f"commit {j['commit']}\n" in version, f"commit {j['commit']} is the binary's")

@@ -18,13 +18,15 @@ Usage: check_paraview.py QUICKSAND WORKDIR
 """
 import csv
 import importlib
-import json
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 root = Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(root / "validation"))
+import qsrun  # noqa: E402
+
 binary, work = sys.argv[1], Path(sys.argv[2])
 # Tolerances, each with its reason:
 EXACT = 1e-12       # Float64 values written and read back bit for bit (spacing, origin)
@@ -78,14 +80,11 @@ def array(data, name):
 
 
 def run(scene, out, sets):
-    cmd = [binary, "run", str(scene), "--out", str(out), "--overwrite", "--quiet"]
-    for s in sets:
-        cmd += ["--set", s]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
+    r = qsrun.run(binary, scene, out, sets)
+    if not r.ok:
         print(r.stdout, r.stderr)
         sys.exit(f"FAIL {scene.name}: exit {r.returncode}")
-    return json.loads((out / "result.json").read_text())
+    return r.result()
 
 
 def image_checks(tag, im, res):

@@ -12,28 +12,25 @@ usage: check_float.py QUICKSAND [--float-set KEY=VALUE ...]  (extra --set for th
        a planted defect, e.g. lattice.magic=0.19 (1.3 % off 3/16), must fail)
 """
 import csv
-import json
 import math
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 root = Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(root / "validation"))
+import qsrun  # noqa: E402
+
 binary = sys.argv[1]
-extra = []
-for a in sys.argv[2:]:
-    if a != "--float-set":
-        extra += ["--set", a]
+extra = [a for a in sys.argv[2:] if a != "--float-set"]  # KEY=VALUE overrides of the float run
 ROUND_OFF = 1e-5  # float's own steady state against double's, relative (test_float_shift: 1e-6, x10)
 
 
 def run(out, prec, sets=()):
-    r = subprocess.run([binary, "run", str(root / "scenes/quick/small-30.toml"), "--out", str(out), "--quiet",
-                        "--overwrite", "--set", f"lattice.precision={prec}", *sets], capture_output=True, text=True)
-    if r.returncode != 0:
+    r = qsrun.run(binary, root / "scenes/quick/small-30.toml", out, [f"lattice.precision={prec}", *sets])
+    if not r.ok:
         sys.exit(f"FAIL {prec} run: {r.stderr.strip()[-400:]}")
-    j = json.loads((out / "result.json").read_text())
+    j = r.result()
     with open(out / "forces.csv") as f:
         fz = [float(row["fz"]) for row in csv.DictReader(f)]
     return j, fz

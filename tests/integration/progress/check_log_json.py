@@ -13,11 +13,13 @@ Usage: check_log_json.py QUICKSAND WORKDIR
 """
 import json
 import math
-import subprocess
 import sys
 from pathlib import Path
 
 root = Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(root / "validation"))
+import qsrun  # noqa: E402
+
 binary, work = sys.argv[1], Path(sys.argv[2])
 STEPS = 6  # gradient.steps below
 EXPECTED = ["deposition", "relax_with_friction", "dem_rest", "lbm_reference", "lbm_linearity_2x", "ramp"]
@@ -32,11 +34,9 @@ def check(name, ok, detail):
 
 work.mkdir(parents=True, exist_ok=True)
 log = work / "progress.jsonl"
-cmd = [binary, "run", str(root / "scenes/quick/small-30.toml"), "--out", str(work / "q"), "--overwrite", "--quiet",
-       "--log-json", str(log), "--set", f"gradient.steps={STEPS}", "--set", "gradient.linearity=[2.0]",
-       "--set", "onset.bisection_steps=0"]
-r = subprocess.run(cmd, capture_output=True, text=True)
-if r.returncode != 0:
+r = qsrun.run(binary, root / "scenes/quick/small-30.toml", work / "q",
+              [f"gradient.steps={STEPS}", "gradient.linearity=[2.0]", "onset.bisection_steps=0"], args=["--log-json", log])
+if not r.ok:
     print(r.stdout, r.stderr)
     sys.exit(f"FAIL run: exit {r.returncode}")
 

@@ -6,30 +6,22 @@ parameter to change. Never a silent wrong number.
 usage: run_stability.py QUICKSAND [--slow]
 """
 import csv
-import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
-
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+sys.path.insert(0, os.path.join(ROOT, "validation"))
+import qsrun  # noqa: E402
+
 SCENES = os.path.join(ROOT, "scenes", "flow")
-ZICK_HOMSY_C0125 = 4.292  # K for the sc array at solid fraction 0.125 (Zick & Homsy 1982)
+ZICK_HOMSY_C0125 = qsrun.zick_homsy()[0.125]  # K for the sc array at solid fraction 0.125 (Zick & Homsy 1982)
 
 
 def run(binary, scene, sets, out):
-    cmd = [binary, "run", scene, "--out", out, "--quiet", "--overwrite"]
-    for k, v in sets.items():
-        cmd += ["--set", f"{k}={v}"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300 * TIME_SCALE)
-    res = None
-    path = os.path.join(out, "result.json")
-    if p.returncode == 0 and os.path.exists(path):
-        with open(path) as f:
-            res = json.load(f)
+    p = qsrun.run(binary, scene, out, sets, timeout=300)
+    res = p.result() if p.ok and os.path.exists(os.path.join(out, "result.json")) else None
     return p.returncode, p.stderr, res
 
 

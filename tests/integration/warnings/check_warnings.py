@@ -3,27 +3,23 @@
 mislead: a ramp that never reaches onset, a free surface that reaches the floor, a lattice porosity
 off the geometric one. The small 30-grain scene, which has none of these, must print no warning.
 usage: check_warnings.py QUICKSAND OUT_DIR"""
-import json
 import pathlib
-import subprocess
 import sys
-import os
-
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+sys.path.insert(0, str(ROOT / "validation"))
+import qsrun  # noqa: E402
+
 qs, out = sys.argv[1], pathlib.Path(sys.argv[2])
 failures = 0
 
 
 def run(name, scene, *sets):
-    d = out / name
-    cmd = [qs, "run", str(scene), "--out", str(d), "--quiet", "--overwrite"] + [a for s in sets for a in ("--set", s)]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * TIME_SCALE)
-    if p.returncode != 0:
+    p = qsrun.run(qs, scene, out / name, sets, timeout=600)
+    if not p.ok:
         sys.exit(f"FAIL {name}: exit {p.returncode}: {p.stderr.strip()}")
-    return p.stderr, json.loads((d / "result.json").read_text())
+    return p.stderr, p.result()
 
 
 def check(name, ok, detail):

@@ -7,16 +7,14 @@ usage: check_extra_scheme.py QUICKSAND_WITH_EXTRA QUICKSAND
 import csv
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(HERE))))
 sys.path.insert(0, os.path.join(ROOT, "validation"))
+import qsrun  # noqa: E402
 import run as validation  # noqa: E402  (its parse_cards is what the matrix enumerates from)
-
-TIME_SCALE = float(os.environ.get("QS_TIMEOUT_SCALE", "1"))  # > 1 in sanitizer builds
 
 NAME = "test_bounce_back"
 failures = []
@@ -29,20 +27,13 @@ def check(ok, text):
 
 
 def schemes(binary):
-    p = subprocess.run([binary, "schemes", "--json"], capture_output=True, text=True, timeout=60 * TIME_SCALE)
-    return p.returncode, validation.parse_cards(p.stdout) if p.returncode == 0 else {}
+    p = qsrun.call(binary, ["schemes", "--json"], timeout=60)
+    return p.returncode, validation.parse_cards(p.stdout) if p.ok else {}
 
 
 def run(binary, scene, sets, out):
-    cmd = [binary, "run", os.path.join(ROOT, scene), "--out", out, "--quiet", "--overwrite"]
-    for k, v in sets.items():
-        cmd += ["--set", f"{k}={v}"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120 * TIME_SCALE)
-    res = None
-    if p.returncode == 0:
-        with open(os.path.join(out, "result.json")) as f:
-            res = json.load(f)
-    return p.returncode, p.stderr, res
+    p = qsrun.run(binary, os.path.join(ROOT, scene), out, sets, timeout=120)
+    return p.returncode, p.stderr, p.result() if p.ok else None
 
 
 def main():
@@ -81,9 +72,8 @@ def main():
     # 3. The validation matrix: --schemes all sweeps every registered solid boundary through the
     # sweep cases; the BGK channel order case is the cheapest (1-D, H = 8..32).
     out = os.path.join(tmp, "validation")
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "validation", "run.py"), "--mode", "quick", "--bin", extra,
-                        "--schemes", "all", "--case", "^poiseuille_bgk_order$", "--out", out],
-                       capture_output=True, text=True, timeout=240 * TIME_SCALE)
+    p = qsrun.harness(["--mode", "quick", "--bin", extra, "--schemes", "all", "--case", "^poiseuille_bgk_order$",
+                       "--out", out], timeout=240)
     rows = []
     conv = os.path.join(out, "convergence.csv")
     if os.path.exists(conv):
@@ -100,9 +90,8 @@ def main():
     # matrix by name: its rows and its verdict in summary.json, run at its card's tau. The pipe
     # alone here (the cheapest matrix case); make try-scheme runs the whole matrix.
     out = os.path.join(tmp, "validation-yli")
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "validation", "run.py"), "--mode", "quick", "--bin", extra,
-                        "--schemes", "yli", "--case", "^scheme_pipe$", "--out", out],
-                       capture_output=True, text=True, timeout=240 * TIME_SCALE)
+    p = qsrun.harness(["--mode", "quick", "--bin", extra, "--schemes", "yli", "--case", "^scheme_pipe$", "--out", out],
+                      timeout=240)
     summ = {}
     if os.path.exists(os.path.join(out, "summary.json")):
         with open(os.path.join(out, "summary.json")) as f:
