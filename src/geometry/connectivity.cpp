@@ -11,92 +11,120 @@ constexpr int kDir[18][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},  {0, -1, 0}, {0,
                              {1, 1, 0},  {-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 0, 1},  {-1, 0, -1},
                              {1, 0, -1}, {-1, 0, 1}, {0, 1, 1},  {0, -1, -1}, {0, 1, -1}, {0, -1, 1}};
 
-}  // namespace
+// The grid the fill walks: cell index and coordinates, x fastest.
+struct Cells {
+  const std::vector<int32_t>& solid;
+  int n[3];
+  std::array<bool, 3> periodic;
+  std::size_t count() const { return std::size_t(n[0]) * n[1] * n[2]; }
+  std::size_t index(const int x[3]) const { return x[0] + std::size_t(n[0]) * (x[1] + std::size_t(n[1]) * x[2]); }
+  void coords(std::size_t c, int x[3]) const {
+    x[0] = int(c % std::size_t(n[0]));
+    x[1] = int((c / std::size_t(n[0])) % std::size_t(n[1]));
+    x[2] = int(c / (std::size_t(n[0]) * n[1]));
+  }
+};
 
-FluidPath fluid_path(const std::vector<int32_t>& solid, int nx, int ny, int nz, const std::array<bool, 3>& periodic,
-                     int axis) {
-  const int n[3] = {nx, ny, nz};
-  const std::size_t cells = std::size_t(nx) * ny * nz;
-  if (solid.size() != cells || axis < 0 || axis > 2) throw std::invalid_argument("fluid_path: bad grid or axis");
-  auto index = [&](const int x[3]) { return x[0] + std::size_t(nx) * (x[1] + std::size_t(ny) * x[2]); };
-
-  FluidPath out;
-  out.layer_cells = cells / std::size_t(n[axis]);
-  std::vector<std::size_t> layer_fluid(std::size_t(n[axis]), 0);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int x[3] = {i, j, k};
-        if (solid[index(x)] < 0) ++layer_fluid[std::size_t(x[axis])];
-      }
+// The layer across `axis` with the fewest fluid cells.
+void tightest_layer(const Cells& g, int axis, FluidPath& out) {
+  out.layer_cells = g.count() / std::size_t(g.n[axis]);
+  std::vector<std::size_t> layer_fluid(std::size_t(g.n[axis]), 0);
+  for (std::size_t c = 0; c < g.count(); ++c) {
+    int x[3];
+    g.coords(c, x);
+    if (g.solid[c] < 0) ++layer_fluid[std::size_t(x[axis])];
+  }
   out.tightest_fluid = std::numeric_limits<std::size_t>::max();
-  for (int l = 0; l < n[axis]; ++l)
+  for (int l = 0; l < g.n[axis]; ++l)
     if (layer_fluid[std::size_t(l)] < out.tightest_fluid) {
       out.tightest_fluid = layer_fluid[std::size_t(l)];
       out.tightest_layer = l;
     }
+}
 
-  // Breadth-first fill. wind[c]: how many times the path to c crossed the periodic boundary of
-  // `axis` upwards (0 for a non-periodic axis); a node reached twice with different windings closes
-  // a loop around the axis.
-  constexpr int kUnseen = std::numeric_limits<int>::min();
-  std::vector<int> wind(cells, kUnseen);
-  std::vector<std::size_t> queue;
-  queue.reserve(cells);
-  int reach = -1;  // highest layer reached from layer 0 (non-periodic axis)
-  auto fill_from = [&](const std::vector<std::size_t>& seeds) {
-    queue.clear();
+// Breadth-first fill of the fluid cells. wind[c]: how many times the path to c crossed the
+// periodic boundary of `axis` upwards (0 for a non-periodic axis); a node reached twice with
+// different windings closes a loop around the axis.
+class Fill {
+ public:
+  static constexpr int kUnseen = std::numeric_limits<int>::min();
+  Fill(const Cells& g, int axis) : g_(g), axis_(axis), wind_(g.count(), kUnseen) { queue_.reserve(g.count()); }
+
+  // Fills from the seeds; true when the fill closes a loop around the periodic axis.
+  bool from(const std::vector<std::size_t>& seeds) {
+    queue_.clear();
     for (std::size_t s : seeds) {
-      wind[s] = 0;
-      queue.push_back(s);
+      wind_[s] = 0;
+      queue_.push_back(s);
     }
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::size_t c = queue[head];
-      const int x[3] = {int(c % std::size_t(nx)), int((c / std::size_t(nx)) % std::size_t(ny)),
-                        int(c / (std::size_t(nx) * ny))};
-      reach = std::max(reach, x[axis]);
-      for (const auto& d : kDir) {
-        int y[3];
-        int w = wind[c];
-        bool ok = true;
-        for (int a = 0; a < 3 && ok; ++a) {
-          y[a] = x[a] + d[a];
-          if (y[a] >= 0 && y[a] < n[a]) continue;
-          if (!periodic[std::size_t(a)]) {
-            ok = false;
-            break;
-          }
-          if (a == axis) w += y[a] < 0 ? -1 : 1;
-          y[a] = (y[a] + n[a]) % n[a];
-        }
-        if (!ok) continue;
-        const std::size_t e = index(y);
-        if (solid[e] >= 0) continue;
-        if (wind[e] == kUnseen) {
-          wind[e] = w;
-          queue.push_back(e);
-        } else if (wind[e] != w) {
-          return true;  // a loop around the periodic axis
-        }
+    for (std::size_t head = 0; head < queue_.size(); ++head)
+      if (visit(queue_[head])) return true;
+    return false;
+  }
+  bool seen(std::size_t c) const { return wind_[c] != kUnseen; }
+  int reach = -1;  // highest layer reached (non-periodic axis)
+
+ private:
+  bool visit(std::size_t c) {
+    int x[3];
+    g_.coords(c, x);
+    reach = std::max(reach, x[axis_]);
+    for (const auto& d : kDir) {
+      int y[3];
+      int w = wind_[c];
+      if (!neighbour(x, d, y, w)) continue;
+      const std::size_t e = g_.index(y);
+      if (g_.solid[e] >= 0) continue;
+      if (wind_[e] == kUnseen) {
+        wind_[e] = w;
+        queue_.push_back(e);
+      } else if (wind_[e] != w) {
+        return true;  // a loop around the periodic axis
       }
     }
     return false;
-  };
+  }
+  // y = x + d wrapped on the periodic axes (w counts the windings of `axis`); false off the grid.
+  bool neighbour(const int x[3], const int d[3], int y[3], int& w) const {
+    for (int a = 0; a < 3; ++a) {
+      y[a] = x[a] + d[a];
+      if (y[a] >= 0 && y[a] < g_.n[a]) continue;
+      if (!g_.periodic[std::size_t(a)]) return false;
+      if (a == axis_) w += y[a] < 0 ? -1 : 1;
+      y[a] = (y[a] + g_.n[a]) % g_.n[a];
+    }
+    return true;
+  }
 
-  if (!periodic[std::size_t(axis)]) {
+  const Cells& g_;
+  int axis_;
+  std::vector<int> wind_;
+  std::vector<std::size_t> queue_;
+};
+
+}  // namespace
+
+FluidPath fluid_path(const std::vector<int32_t>& solid, int nx, int ny, int nz, const std::array<bool, 3>& periodic,
+                     int axis) {
+  const Cells g{solid, {nx, ny, nz}, periodic};
+  if (solid.size() != g.count() || axis < 0 || axis > 2) throw std::invalid_argument("fluid_path: bad grid or axis");
+  FluidPath out;
+  tightest_layer(g, axis, out);
+  Fill fill(g, axis);
+  if (!periodic[std::size_t(axis)]) {  // from the first layer: how far it reaches
     std::vector<std::size_t> seeds;
-    for (std::size_t c = 0; c < cells; ++c) {
-      const int x[3] = {int(c % std::size_t(nx)), int((c / std::size_t(nx)) % std::size_t(ny)),
-                        int(c / (std::size_t(nx) * ny))};
+    for (std::size_t c = 0; c < g.count(); ++c) {
+      int x[3];
+      g.coords(c, x);
       if (x[axis] == 0 && solid[c] < 0) seeds.push_back(c);
     }
-    fill_from(seeds);
-    out.first_closed_layer = reach + 1;
-    out.connected = out.first_closed_layer == n[axis];
+    fill.from(seeds);
+    out.first_closed_layer = fill.reach + 1;
+    out.connected = out.first_closed_layer == g.n[axis];
     return out;
   }
-  for (std::size_t c = 0; c < cells && !out.connected; ++c)
-    if (solid[c] < 0 && wind[c] == kUnseen) out.connected = fill_from({c});
+  for (std::size_t c = 0; c < g.count() && !out.connected; ++c)
+    if (solid[c] < 0 && !fill.seen(c)) out.connected = fill.from({c});
   return out;
 }
 
