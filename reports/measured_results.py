@@ -42,10 +42,15 @@ def paper_section(root, rel, title):
     ic = j.get("critical_gradient_analytic_geometric")
     rows = []
     for label, key in [("slice-line intersection", "critical_gradient"), ("mean zero crossing", "critical_gradient_zero_crossing"),
+                       ("bottom slice's zero crossing (Terzaghi)", "critical_gradient_terzaghi"),
                        ("bulk motion (bisected)", "critical_gradient_motion"), ("force balance, sample", "critical_gradient_force_balance"),
                        ("force balance, every grain", "critical_gradient_assembly_balance")]:
         v = j.get(key)
         rows.append([label, fmt(v, ".5g"), None if v is None or not ic else fmt(100 * (v / ic - 1), "+.2f")])
+    band = j.get("bulk_band")
+    if band:  # against the band's own classical value: the bulk goes quick at its local gradient
+        rows.append(["intersection in the bulk band's gradient, vs the band's classical value",
+                     fmt(band.get("critical_gradient_local"), ".5g"), fmt(100 * band.get("relative_difference", 0.0), "+.2f")])
     rows.append(["classical (rho_s - rho_w)(1 - n)/rho_w, geometric n", fmt(ic, ".5g"), "0"])
     rows.append(["classical, lattice n", fmt(j.get("critical_gradient_analytic"), ".5g"), None])
     lat = j.get("lattice", {})
