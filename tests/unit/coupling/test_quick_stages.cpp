@@ -110,6 +110,37 @@ TEST(FitSlices, LinesThroughZeroAtOneGradientAgreeOnIt) {
   EXPECT_NEAR(d.terzaghi, 1.04, 1e-12);
 }
 
+TEST(LineIntersection, MeetsLinesThroughOnePointThere) {
+  // y = a_k + b_k x through (0.9, 0.2): a_k = 0.2 - 0.9 b_k.
+  const std::vector<double> b{-1.0, -0.5, -2.0}, a{0.2 + 0.9, 0.2 + 0.45, 0.2 + 1.8};
+  double x = 0, y = 0;
+  ASSERT_TRUE(qs::coupling::line_intersection(a, b, x, y));
+  EXPECT_NEAR(x, 0.9, 1e-12);
+  EXPECT_NEAR(y, 0.2, 1e-12);
+}
+
+TEST(LineIntersection, LeastSquaresPointOfLinesThatMissIt) {
+  // Two lines meet at one point: the least-squares point is that point; a third line off it moves
+  // the point to the normal equations' answer.
+  std::vector<double> a{1.0, 0.0}, b{-1.0, 1.0};
+  double x = 0, y = 0;
+  ASSERT_TRUE(qs::coupling::line_intersection(a, b, x, y));
+  EXPECT_NEAR(x, 0.5, 1e-12);
+  EXPECT_NEAR(y, 0.5, 1e-12);
+  a.push_back(0.1);
+  b.push_back(0.0);  // y = 0.1
+  ASSERT_TRUE(qs::coupling::line_intersection(a, b, x, y));
+  // min over (x, y) of (1 - x - y)^2 + (x - y)^2 + (0.1 - y)^2: d/dx gives 2x = 1, d/dy 3y = 1.1.
+  EXPECT_NEAR(x, 0.5, 1e-12);
+  EXPECT_NEAR(y, 1.1 / 3, 1e-12);
+}
+
+TEST(LineIntersection, ParallelLinesHaveNone) {
+  double x = 0, y = 0;
+  EXPECT_FALSE(qs::coupling::line_intersection({1.0, 2.0}, {0.5, 0.5}, x, y));
+  EXPECT_FALSE(qs::coupling::line_intersection({1.0}, {0.5}, x, y));
+}
+
 TEST(FitSlices, TerzaghiIsNaNWithoutTwoFittedPoints) {
   auto r = ramp({1.0, 0.5}, 1.0, 0.0, 10.0);
   for (std::size_t k = 1; k < r.size(); ++k) r[k].fitted = false;
