@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/progress.hpp"
 #include "core/types.hpp"
 #include "coupling/fixed_bed.hpp"
@@ -53,7 +54,7 @@ struct QuickSpec {
   dem::ContactLaw law;
   dem::SimulationOptions dem_options;
   dem::RelaxCriteria relax;           // per gradient
-  double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = 9.81;
+  double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = kGravity;
   int slices = 5;
   SampleTop sample_top = SampleTop::bulk_equivalent;
   // LBM

@@ -351,8 +351,8 @@ Equilibrium Simulation::equilibrium() const {
   const double nn = static_cast<double>(n);
   e.unbalanced_force_ratio = contact > 0.0 ? (unbalanced / nn) / (contact / static_cast<double>(e.contacts))
                                            : std::numeric_limits<double>::infinity();
-  // Normalized by m g d with the mean mass and diameter; a weightless run uses 9.81 m/s^2.
-  const double g = opt_.gravity > 0.0 ? opt_.gravity : 9.81;
+  // Normalized by m g d with the mean mass and diameter; a weightless run uses kGravity.
+  const double g = opt_.gravity > 0.0 ? opt_.gravity : kGravity;
   e.kinetic_ratio = (kinetic / nn) / ((msum / nn) * g * (dsum / nn));
   return e;
 }

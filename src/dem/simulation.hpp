@@ -22,6 +22,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "core/types.hpp"
 #include "dem/grains.hpp"
 #include "dem/neighbours.hpp"
@@ -37,7 +38,7 @@ struct Box {
 
 struct SimulationOptions {
   double time_step_fraction = 0.05;  // of t_c (see above); 0.05 gives ~60 steps per contact period
-  double gravity = 9.81;             // m/s^2, along -z; sets the default body forces m g
+  double gravity = kGravity;         // m/s^2, along -z; sets the default body forces m g
   double skin_fraction = 0.2;        // Verlet skin as a fraction of d_min
 };
 

@@ -2,6 +2,7 @@
 // Scene sections shared by several kinds.
 #include <string>
 
+#include "core/constants.hpp"
 #include "scene/reader.hpp"
 
 namespace qs::scene {
@@ -25,7 +26,7 @@ inline int default_extrapolation(bool conserves_mass) { return conserves_mass ? 
 inline constexpr const char* kExtrapolationDefault = "3, or 0 where the solid boundary leaks mass (its card's conserves_mass)";
 
 struct GravitySpec {
-  double g = 9.81;  // m/s^2, along -z
+  double g = kGravity;  // m/s^2, along -z
 };
 GravitySpec read_gravity(const Reader& r);
 
