@@ -58,7 +58,7 @@ struct QuickSpec {
   int slices = 5;
   SampleTop sample_top = SampleTop::bulk_equivalent;
   // LBM
-  double nodes_per_d_min = 8;
+  double nodes_per_d_min = 16;        // the paper's resolution, as scene::QuickScene's default
   int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
   lbm::SchemeChoice schemes;
   lbm::CollisionParams params;

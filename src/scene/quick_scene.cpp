@@ -58,11 +58,12 @@ void read_gradient(const Reader& r, QuickScene& s) {
 // force), and of the flux below 10x that: a change in one window alone says little of the worst
 // grain's distance when the decay is slow.
 void read_flow_solve(const Reader& r, const SchemeNames& names, QuickScene& s) {
-  s.flow.max_steps = r.integer("flow.max_steps", 100000, Range::closed(1, 1e12), {"LBM steps at most per flow solve"});
-  s.flow.tolerance = r.number("flow.tolerance", 1e-4, "", Range::positive(),
+  s.flow.max_steps = r.integer("flow.max_steps", s.flow.max_steps, Range::closed(1, 1e12), {"LBM steps at most per flow solve"});
+  s.flow.tolerance = r.number("flow.tolerance", s.flow.tolerance, "", Range::positive(),
                                {"steady state: the extrapolated distance to it of the total force and of every grain's "
                                 "force, relative (of the flux: 10x this)"});
-  s.flow.check_every = r.integer("flow.check_every", 0, Range::closed(0, 1e9), {"LBM steps between convergence checks (0: automatic)"});
+  s.flow.check_every = r.integer("flow.check_every", s.flow.check_every, Range::closed(0, 1e9),
+                                 {"LBM steps between convergence checks (0: automatic)"});
   s.extrapolation = int(r.integer("flow.extrapolation", default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)),
                                   Range::closed(0, 8),
                                   {"modes the steady solve extrapolates away every order + 2 windows (reduced rank "

@@ -37,7 +37,9 @@ struct QuickScene {
   std::vector<double> linearity{4, 16};  // gradient.linearity: extra LBM solves, multiples of the reference
   bool recompute_forces = false;  // gradient.recompute_forces
   // [flow]
-  RunSpec flow;                   // flow.max_steps, flow.tolerance, flow.check_every
+  // flow.max_steps, flow.tolerance (the extrapolated distance to the steady state, relative),
+  // flow.check_every, as coupling::quick_steady_options
+  RunSpec flow{100000, 1e-4, 0, 3};
   int buffer_nodes = 3;           // flow.buffer_nodes
   int extrapolation = 3;          // flow.extrapolation: the order of the state extrapolation (0: off)
   // [onset]
