@@ -77,7 +77,7 @@ Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, c
   const dem::BetaGrading grading{grains.d_min, grains.d_max, grains.beta_a, grains.beta_b};
   const auto diameters = dem::sample_diameters(grading, static_cast<std::size_t>(grains.count), grains.seed);
   dem::ContactLaw law{contact.normal_stiffness, contact.damping, contact.tangential_viscosity, contact.deposition_friction,
-                    dem::contact_scheme(contact.scheme), contact.tangential_stiffness_ratio, contact.tangential_damping};
+                    contact.scheme, contact.tangential_stiffness_ratio, contact.tangential_damping};
   dem::SimulationOptions so;
   so.time_step_fraction = contact.time_step_fraction;
   so.gravity = gravity;

@@ -128,7 +128,7 @@ coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
   coupling::QuickSpec q;
   q.box = {sc.box.lx, sc.box.ly};
   q.law = {sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction,
-           dem::contact_scheme(sc.contact.scheme), sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
+           sc.contact.scheme, sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
   q.dem_options.time_step_fraction = sc.contact.time_step_fraction;
   q.dem_options.gravity = sc.gravity.g;
   q.relax = relax_criteria(sc.relax);

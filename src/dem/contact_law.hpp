@@ -1,26 +1,20 @@
 #pragma once
-// The contact law's parameters, the choice of scheme and the force a scheme returns (schemes/*.hpp: one law per file).
+// The contact law's parameters, the choice of law, and what a law is given and returns (schemes/*.hpp:
+// one law per file; dem/contact_laws.hpp: the registry).
 // SI units. Keys of the same names live in the scene's [contact] table (scene/packing_scene.hpp).
-#include <array>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 
 #include "core/types.hpp"
 
 namespace qs::dem {
-
-enum class ContactScheme {
-  paper,   // schemes/linear_dashpot_coulomb.hpp: viscous-regularized Coulomb, no tangential spring
-  spring,  // schemes/spring_dashpot_coulomb.hpp: Cundall-Strack tangential spring, dashpot, slider
-};
 
 struct ContactLaw {
   double normal_stiffness = 1.0e4;    // k_n, N/m
   double damping = 0.5;               // alpha in [0, 1), normal dashpot 2 alpha sqrt(m k_n)
   double tangential_viscosity = 1.0;  // eta, N s/m (paper scheme only)
   double friction = 0.3;              // mu
-  ContactScheme scheme = ContactScheme::paper;
+  std::string scheme = "paper";       // the law's name in the registry (dem/contact_laws.hpp)
   double tangential_stiffness_ratio = 2.0 / 7.0;  // k_s / k_n (spring scheme only)
   double tangential_damping = -1.0;   // alpha_t in [0, 1) (spring only); < 0: alpha_t = alpha
   double tangential_damping_ratio() const { return tangential_damping < 0.0 ? damping : tangential_damping; }
@@ -33,25 +27,17 @@ struct ContactForce {
   bool sliding;     // on the Coulomb branch
 };
 
-// Scheme names as the scene spells them ([contact] scheme = "..."), in the order listed to users.
-inline constexpr std::array<std::pair<std::string_view, ContactScheme>, 2> kContactSchemes{{
-    {"paper", ContactScheme::paper},
-    {"spring", ContactScheme::spring},
-}};
-
-inline ContactScheme contact_scheme(std::string_view name) {
-  std::string valid;
-  for (const auto& [n, s] : kContactSchemes) {
-    if (n == name) return s;
-    valid += (valid.empty() ? "" : ", ") + std::string(n);
-  }
-  throw std::invalid_argument("dem: unknown contact scheme '" + std::string(name) + "' (one of: " + valid + ")");
-}
-
-inline std::string_view contact_scheme_name(ContactScheme s) {
-  for (const auto& [n, v] : kContactSchemes)
-    if (v == s) return n;
-  return "?";
-}
+// What a law is given for one contact, computed by the contact sweep for any law. Forces act on i.
+struct ContactKinematics {
+  double gap;           // delta = |l| - (d_i + d_j)/2, < 0 in contact
+  double gap_rate;      // d(delta)/dt = (v_i - v_j) . n at time t
+  Vec3 n;               // unit normal from j to i
+  Vec3 v_t;             // sliding velocity of the contact point at time t (rotations included)
+  Vec3 slip;            // the sliding displacement of this step: dt x the half-step sliding velocity
+  double twist;         // dt (w_i + w_j) . n / 2: the contact frame's rotation about n this step
+  double reduced_mass;  // m_i m_j / (m_i + m_j) (m_i for the floor)
+  double sliding_mass;  // 1 / (1/m_i + r_i^2/I_i + 1/m_j + r_j^2/I_j): the contact point's sliding mass
+  double dt;            // s
+};
 
 }  // namespace qs::dem

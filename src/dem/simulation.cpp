@@ -10,7 +10,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "dem/schemes/spring_dashpot_coulomb.hpp"
+#include "dem/contact_laws.hpp"
 
 namespace qs::dem {
 namespace {
@@ -63,9 +63,7 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
   if (!(law_.normal_stiffness > 0.0) || !(law_.damping >= 0.0 && law_.damping < 1.0) ||
       !(law_.tangential_viscosity >= 0.0) || !(law_.friction >= 0.0) || !(opt_.time_step_fraction > 0.0))
     throw std::invalid_argument("dem::Simulation: contact parameters out of range");
-  if (law_.scheme == ContactScheme::spring &&
-      (!(law_.tangential_stiffness_ratio > 0.0) || !(law_.tangential_damping_ratio() >= 0.0 && law_.tangential_damping_ratio() < 1.0)))
-    throw std::invalid_argument("dem::Simulation: tangential spring parameters out of range");
+  check_contact_law(law_);
   for (std::size_t i = 0; i < n; ++i) {
     if (!(g_.d[i] > 0.0) || !(g_.m[i] > 0.0) || !(g_.inertia[i] > 0.0))
       throw std::invalid_argument("dem::Simulation: grain " + std::to_string(i) + " has no size or mass");
@@ -103,6 +101,7 @@ Simulation::Simulation(Grains grains, Box box, ContactLaw law, SimulationOptions
 }
 
 void Simulation::set_law(const ContactLaw& law) {
+  check_contact_law(law);
   if (law.scheme != law_.scheme) {  // another law's history means nothing to this one
     std::fill(spring_.begin(), spring_.end(), Vec3::Zero());
     std::fill(fspring_.begin(), fspring_.end(), Vec3::Zero());
@@ -162,9 +161,9 @@ void Simulation::rebuild_if_needed() {
   since_build_.assign(g_.size(), Vec3::Zero());
 }
 
-template <ContactScheme S>
+template <class Law>
 void Simulation::contact_sweep() const {
-  constexpr bool kSpring = S == ContactScheme::spring;
+  constexpr bool kSpring = Law::kTangentialHistory;  // the law carries a history per contact
   const long long np = static_cast<long long>(pairs_.size());
   const long long n = static_cast<long long>(g_.size());
   const double lx = box_.lx, ly = box_.ly, dt = dt_;
@@ -191,20 +190,19 @@ void Simulation::contact_sweep() const {
     const Vec3 vc = vrel - (ri * wp_[p.i] + rj * wp_[p.j]).cross(nrm);
     const Vec3 vt = vc - vc.dot(nrm) * nrm;
     const double mi = g_.m[p.i], mj = g_.m[p.j];
-    ContactForce c;
+    ContactKinematics kin{gap, vrel.dot(nrm), nrm, vt, Vec3::Zero(), 0.0, mi * mj / (mi + mj),
+                          1.0 / (inv_sliding_mass_[p.i] + inv_sliding_mass_[p.j]), dt};
+    Vec3 spring = Vec3::Zero();
     if constexpr (kSpring) {
-      // The spring's increment uses the half-step velocities that moved the grains since the last
+      // The history's increment uses the half-step velocities that moved the grains since the last
       // evaluation: it is the contact point's tangential displacement, exactly.
       const Vec3 vh = g_.v[p.i] - g_.v[p.j] - (ri * g_.w[p.i] + rj * g_.w[p.j]).cross(nrm);
-      const Vec3 slip = dt * (vh - vh.dot(nrm) * nrm);
-      const double twist = 0.5 * dt * (g_.w[p.i] + g_.w[p.j]).dot(nrm);
-      Vec3 spring = spring_[k];
-      c = spring_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, slip, twist, mi * mj / (mi + mj), spring);
-      pspring_[k] = spring;
-    } else {
-      c = linear_dashpot_coulomb(law, gap, vrel.dot(nrm), nrm, vt, mi * mj / (mi + mj),
-                                 1.0 / (inv_sliding_mass_[p.i] + inv_sliding_mass_[p.j]), dt);
+      kin.slip = dt * (vh - vh.dot(nrm) * nrm);
+      kin.twist = 0.5 * dt * (g_.w[p.i] + g_.w[p.j]).dot(nrm);
+      spring = spring_[k];
     }
+    const ContactForce c = Law::force(law, kin, spring);
+    if constexpr (kSpring) pspring_[k] = spring;
     const Vec3 nxf = nrm.cross(c.force);
     pf_[k] = c.force;
     pti_[k] = -ri * nxf;
@@ -224,16 +222,16 @@ void Simulation::contact_sweep() const {
     const Vec3 nrm(0.0, 0.0, 1.0);
     const Vec3 vc = vp_[i] - r * wp_[i].cross(nrm);
     const Vec3 vt(vc.x(), vc.y(), 0.0);
-    ContactForce c;
+    ContactKinematics kin{gap, vp_[i].z(), nrm, vt, Vec3::Zero(), 0.0, g_.m[i], 1.0 / inv_sliding_mass_[i], dt};
+    Vec3 spring = Vec3::Zero();
     if constexpr (kSpring) {
       const Vec3 vh = g_.v[i] - r * g_.w[i].cross(nrm);
-      const Vec3 slip(dt * vh.x(), dt * vh.y(), 0.0);
-      Vec3 spring = fspring_[i];
-      c = spring_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, slip, 0.5 * dt * g_.w[i].z(), g_.m[i], spring);
-      ffspring_[i] = spring;
-    } else {
-      c = linear_dashpot_coulomb(law, gap, vp_[i].z(), nrm, vt, g_.m[i], 1.0 / inv_sliding_mass_[i], dt);
+      kin.slip = Vec3(dt * vh.x(), dt * vh.y(), 0.0);
+      kin.twist = 0.5 * dt * g_.w[i].z();
+      spring = fspring_[i];
     }
+    const ContactForce c = Law::force(law, kin, spring);
+    if constexpr (kSpring) ffspring_[i] = spring;
     ff_[i] = c.force;
     ftf_[i] = -r * nrm.cross(c.force);
     fnormal_[i] = c.normal;
@@ -260,10 +258,7 @@ void Simulation::compute_forces() const {
     wp_[i] = g_.w[i] + (0.5 * dt) * ang_acc_[i];
   });
   // One dispatch per evaluation, none per contact.
-  switch (law_.scheme) {
-    case ContactScheme::paper: contact_sweep<ContactScheme::paper>(); break;
-    case ContactScheme::spring: contact_sweep<ContactScheme::spring>(); break;
-  }
+  with_contact_law(law_.scheme, [&](auto* l) { contact_sweep<std::remove_pointer_t<decltype(l)>>(); });
 
   // Serial sums in a fixed order: bit-identical for any thread count.
   std::fill(force_.begin(), force_.end(), Vec3::Zero());

@@ -125,8 +125,8 @@ class Simulation {
 
  private:
   void compute_forces() const;
-  template <ContactScheme S>
-  void contact_sweep() const;  // per-pair and per-floor forces into the slots, one scheme
+  template <class Law>
+  void contact_sweep() const;  // per-pair and per-floor forces into the slots, one law (contact_laws.hpp)
   void rebuild_if_needed();
 
   Grains g_;

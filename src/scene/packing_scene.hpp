@@ -50,7 +50,7 @@ struct ContactSpec {
   double tangential_stiffness_ratio = 2.0 / 7.0;  // contact.tangential_stiffness_ratio, k_s / k_n > 0 ("spring" only)
   double tangential_damping = 0.5;    // contact.tangential_damping, alpha_t in [0, 1) ("spring" only; default contact.damping)
 };
-// The accepted values of contact.scheme (dem::kContactSchemes spells the same; a test checks).
+// The accepted values of contact.scheme (dem::contact_law_names() spells the same; a test checks).
 const std::vector<std::string>& contact_scheme_names();
 ContactSpec read_contact(const Reader& r);
 

@@ -60,4 +60,14 @@ inline ContactForce linear_dashpot_coulomb(const ContactLaw& p, double gap, doub
   return out;
 }
 
+// The registry's card (dem/contact_laws.hpp): no state between steps.
+struct LinearDashpotCoulomb {
+  static constexpr const char* kName = "paper";
+  static constexpr bool kTangentialHistory = false;
+  static void check(const ContactLaw&) {}
+  static ContactForce force(const ContactLaw& p, const ContactKinematics& k, Vec3& /*history*/) {
+    return linear_dashpot_coulomb(p, k.gap, k.gap_rate, k.n, k.v_t, k.reduced_mass, k.sliding_mass, k.dt);
+  }
+};
+
 }  // namespace qs::dem

@@ -75,4 +75,18 @@ inline ContactForce spring_dashpot_coulomb(const ContactLaw& p, double gap, doub
   return out;
 }
 
+// The registry's card (dem/contact_laws.hpp): the tangential spring is the contact's history,
+// carried from step to step.
+struct SpringDashpotCoulomb {
+  static constexpr const char* kName = "spring";
+  static constexpr bool kTangentialHistory = true;
+  static void check(const ContactLaw& p) {
+    if (!(p.tangential_stiffness_ratio > 0.0) || !(p.tangential_damping_ratio() >= 0.0 && p.tangential_damping_ratio() < 1.0))
+      throw std::invalid_argument("dem::Simulation: tangential spring parameters out of range");
+  }
+  static ContactForce force(const ContactLaw& p, const ContactKinematics& k, Vec3& history) {
+    return spring_dashpot_coulomb(p, k.gap, k.gap_rate, k.n, k.v_t, k.slip, k.twist, k.reduced_mass, history);
+  }
+};
+
 }  // namespace qs::dem

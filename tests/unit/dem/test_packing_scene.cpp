@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "dem/contact_law.hpp"
+#include "dem/contact_laws.hpp"
 #include "scene/packing_scene.hpp"
 
 using qs::scene::Reader;
@@ -67,13 +67,15 @@ TEST(PackingScene, BadInputNamesTheKeyOnOneLine) {
 
 TEST(PackingScene, ContactSchemeNamesAndKeys) {
   // The scene's names are dem's (scene/ cannot include dem/, so the list is spelled twice).
-  std::vector<std::string> dem_names;
-  for (const auto& [name, scheme] : qs::dem::kContactSchemes) {
-    dem_names.emplace_back(name);
-    EXPECT_EQ(qs::dem::contact_scheme(name), scheme);
+  EXPECT_EQ(qs::scene::contact_scheme_names(), qs::dem::contact_law_names());
+  for (const auto& name : qs::dem::contact_law_names()) {
+    qs::dem::ContactLaw law;
+    law.scheme = name;
+    EXPECT_NO_THROW(qs::dem::check_contact_law(law)) << name;
   }
-  EXPECT_EQ(qs::scene::contact_scheme_names(), dem_names);
-  EXPECT_THROW((void)qs::dem::contact_scheme("hertz"), std::invalid_argument);
+  qs::dem::ContactLaw hertz;
+  hertz.scheme = "hertz";
+  EXPECT_THROW(qs::dem::check_contact_law(hertz), std::invalid_argument);
 
   const std::string unknown = error_of("contact.scheme=\"hertz\"");
   for (const char* part : {"contact.scheme", "hertz", "paper", "spring"})

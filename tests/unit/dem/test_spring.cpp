@@ -18,7 +18,7 @@ constexpr double kRho = 2600.0, kKn = 1.0e4, kG = 9.81;
 
 ContactLaw spring_law(double mu, double alpha = 0.5) {
   ContactLaw law{kKn, alpha, 1.0, mu};
-  law.scheme = ContactScheme::spring;
+  law.scheme = "spring";
   return law;
 }
 double ks_of(const ContactLaw& law) { return law.tangential_stiffness_ratio * law.normal_stiffness; }
