@@ -30,8 +30,7 @@ namespace qs::coupling {
 //     fraction profile. The sample's porosity, 1 - V_grains/(A dL), is then the bulk's, and its
 //     whole submerged weight is in the balance, so the classical i_c is both the bulk's and the
 //     whole assembly's. Neither alternative has both: the mean free surface leaves the grains
-//     above it out (3 % of the volume on paper-200), the top of the highest grain puts the loose
-//     top layer into n.
+//     above it out, the top of the highest grain puts the loose top layer into n.
 //   mean_surface: dL = the mean height of the free surface (geometry::surface_profile), as a lab
 //     measures a sample with a rough top; the porosity is that of [0, dL), grains sticking out
 //     above it are outside the sample.

@@ -30,20 +30,11 @@ struct SchemeNames {
 };
 
 // [lattice] accuracy = "fast" | "balanced" | "accurate": defaults for the solid boundary and the
-// resolution, from the measured trade-off (validation/tradeoff.py, TRT, tau 1; every key can
-// still be set on its own and wins). Two resolutions, because a deposited packing's pore throats
-// converge more slowly than a sphere array's drag:
-//   sphere arrays (validation/sc_drag_*, errors vs Zick & Homsy over c = 0.027-0.343):
-//     fast      halfway_bounce_back  8 nodes per diameter: -15.5 % to +3.0 %
-//     balanced  bouzidi             12: within 5 % (-0.7 % to -3.1 %)
-//     accurate  bouzidi             32: within 1 % (-0.6 % to -0.8 %)
-//   packings and the quick condition (nodes per d_min; small-30 permeability vs Bouzidi at 24):
-//     fast      halfway_bounce_back  8: -0.2 % (halfway's staircase error changes sign with
-//                                       resolution: +13 % at 6, -7 % at 12 and 16)
-//     balanced  bouzidi             16: +3.9 % (12 gives +9.3 %)
-//     accurate  bouzidi             32: about +2 % by order-2 extrapolation of 12/16/24 (the
-//                                       24-node reference is itself +3.2 % above that limit); no
-//                                       affordable setting was measured within 1 %
+// resolution, from the measured trade-off (validation/tradeoff.py; the figures are in
+// docs/measurement-log.md, "Accuracy presets"); every key can still be set on its own and wins.
+// Two resolutions, because a deposited packing's pore throats converge more slowly than a sphere
+// array's drag: `nodes` per diameter for sphere arrays, `nodes_packing` per d_min for packings and
+// the quick condition.
 struct AccuracyPreset {
   std::string name = "";  // empty: no preset
   std::string solid_boundary = "halfway_bounce_back";
