@@ -13,17 +13,8 @@
 
 namespace qs::app {
 
-double expected_peak_velocity_lu(const MachGuardInput& in) {
-  const double G = std::abs(in.gradient_lu), L = in.length_lu;
-  if (in.nu_lu <= 0 || L <= 0) return 0;
-  if (in.channel || in.porosity >= 1) return G * L * L / (8 * in.nu_lu);
-  const double e = in.porosity;
-  const double U = G * L * L * e * e * e / (180 * (1 - e) * (1 - e) * in.nu_lu);
-  return 3 * U / e;
-}
-
-double warn_if_high_mach(const std::string& scene, const MachGuardInput& in) {
-  const double u = expected_peak_velocity_lu(in);
+double warn_if_high_mach(const std::string& scene, const lbm::PeakVelocityInput& in) {
+  const double u = lbm::expected_peak_velocity(in);
   const double ma = u / std::sqrt(1.0 / 3.0);
   if (ma > 0.1)
     Progress::warn(
@@ -156,10 +147,6 @@ double trial_sweep_rate(const scene::LatticeSpec& lattice) {
   }
   std::nth_element(rate.begin(), rate.begin() + 2, rate.end());
   return rate[2];
-}
-
-double estimate_steady_steps(double length_lu, double diffusivity_lu, double tol) {
-  return length_lu * length_lu / (M_PI * M_PI * diffusivity_lu) * std::log(1 / tol);
 }
 
 void print_dry_run(const std::string& scene, const LatticePlan& p, double limit_bytes, double steps, double rate,

@@ -10,32 +10,16 @@
 #include <vector>
 
 #include "geometry/grid.hpp"
+#include "lbm/estimates.hpp"
 #include "lbm/solver.hpp"
 #include "scene/flow_scene.hpp"
 #include "scene/reader.hpp"
 
 namespace qs::app {
 
-// Drive and geometry in lattice units. length_lu: the channel width (channel/duct) or the mean
-// grain diameter (sphere arrays, packings); porosity: 1 for channels.
-struct MachGuardInput {
-  double gradient_lu = 0;  // |dp/dz| or body force density
-  double nu_lu = 0;
-  double length_lu = 0;
-  double porosity = 1;
-  bool channel = false;
-};
-
-// Peak velocity expected before running (lattice units):
-//   channel:  u_peak = G W^2 / (8 nu)                       (plane Poiseuille, exact for a channel)
-//   porous:   U = G d^2 eps^3 / (180 (1 - eps)^2 nu)        (Kozeny-Carman superficial velocity)
-//             u_peak = 3 U / eps                             (pore peak ~ 3x the interstitial mean)
-// For the sc array at c = 0.125 Kozeny-Carman overestimates U by about 2.3x against Zick & Homsy,
-// so the warning comes early rather than late.
-double expected_peak_velocity_lu(const MachGuardInput& in);
-
 // Warns when the expected Mach number u_peak / c_s exceeds 0.1. Returns the estimate.
-double warn_if_high_mach(const std::string& scene, const MachGuardInput& in);
+// The estimate is lbm::expected_peak_velocity's.
+double warn_if_high_mach(const std::string& scene, const lbm::PeakVelocityInput& in);
 
 // Warns when the smallest grain has fewer than 6 nodes per diameter; names the resolution key.
 // solid_boundary selects which measured sc-drag errors are quoted. Below 3 nodes it refuses
@@ -82,11 +66,6 @@ void refuse_oversize_lattice(const std::string& scene, const LatticePlan& p, dou
 // median of five 10-step sweeps (a dry run's time estimate; the small lattice is partly
 // cache-resident, so on lattices far larger than the cache the estimate errs fast).
 double trial_sweep_rate(const scene::LatticeSpec& lattice);
-
-// LBM steps to a steady state within tol (relative): the slowest mode of the drive decays as
-// exp(-pi^2 D t / L^2), D = nu across a channel or pore of width L, or c_s^2 k / (nu n) for the
-// pressure across a porous slab of length L between pressure faces (k its permeability).
-double estimate_steady_steps(double length_lu, double diffusivity_lu, double tol);
 
 // --dry-run's report on stdout: the lattice, its memory against the limit, the steps and the time
 // at the trial sweep's rate. extra: lines the driver adds (what is not estimated).

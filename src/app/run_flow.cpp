@@ -157,12 +157,11 @@ bool plan_or_dry_run(const scene::FlowScene& sc, const FlowLattice& L, const Uni
   double D = nu;
   if (L.fz == lbm::Face::pressure) {
     const double d = L.char_length / grid.dx;
-    const double k = is_channel(geo) ? double(grid.nx * grid.nx) / 12
-                                     : d * d * std::pow(porosity, 3) / (180 * (1 - porosity) * (1 - porosity));
+    const double k = is_channel(geo) ? double(grid.nx * grid.nx) / 12 : lbm::kozeny_carman_permeability(d, porosity);
     len = grid.nz;
     D = k / (3 * nu * porosity);
   }
-  print_dry_run(sc.name, plan, limit, estimate_steady_steps(len, D, sc.run.tolerance), trial_sweep_rate(sc.lattice), {});
+  print_dry_run(sc.name, plan, limit, lbm::estimate_steady_steps(len, D, sc.run.tolerance), trial_sweep_rate(sc.lattice), {});
   return true;
 }
 
@@ -223,8 +222,8 @@ void apply_drive(lbm::FlowSolver& solver, const scene::FlowScene& sc, const Flow
   const bool pressure_driven = sc.drive.pressure_drop.has_value();
   refuse_zero_drive(sc.name, pressure_driven ? *sc.drive.pressure_drop : *sc.drive.body_force,
                     pressure_driven ? "drive.pressure_drop" : "drive.body_force");
-  warn_if_high_mach(sc.name, {std::abs(d.G), units.nu_lu(), L.char_length / L.grid.dx, double(topo.size()) / double(topo.cells()),
-                              is_channel(geo) || geo.type == "pipe"});
+  warn_if_high_mach(sc.name, lbm::PeakVelocityInput{std::abs(d.G), units.nu_lu(), L.char_length / L.grid.dx,
+                                                    double(topo.size()) / double(topo.cells()), is_channel(geo) || geo.type == "pipe"});
   if (geo.type == "sphere_array")
     warn_if_underresolved(sc.name, geo.diameter / L.grid.dx, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   else if (geo.type == "packing")

@@ -58,8 +58,8 @@ bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRo
   // The pressure diffuses across the slab through pores of Kozeny-Carman permeability (Sauter
   // mean diameter, the loose porosity).
   const double n = kLoosePorosity, ds = d3 / d2 / lat.grid.dx;
-  const double nu = (sc.lattice.tau - 0.5) / 3, k = ds * ds * n * n * n / (180 * (1 - n) * (1 - n));
-  print_dry_run(sc.name, plan, limit, estimate_steady_steps(lat.slab_hi - lat.slab_lo, k / (3 * nu * n), sc.flow.tolerance),
+  const double nu = (sc.lattice.tau - 0.5) / 3, k = lbm::kozeny_carman_permeability(ds, n);
+  print_dry_run(sc.name, plan, limit, lbm::estimate_steady_steps(lat.slab_hi - lat.slab_lo, k / (3 * nu * n), sc.flow.tolerance),
                 trial_sweep_rate(sc.lattice),
                 {fmt::format("the reference solve; then {} warm-started linearity solves, and the DEM: {}, a ramp of {} "
                              "gradients (not estimated)",
