@@ -32,16 +32,16 @@ void warn_if_underresolved(const std::string& scene, double n, const std::string
   if (n >= 6) return;
   if (n < 3)
     throw InputError(fmt::format(
-        "{}: the smallest grain has {:.2g} nodes per diameter: under 3 a grain is 1 to 8 lattice nodes and the "
-        "measured sc-array drag is off by -29% (2.5 nodes) to -84% (1.9 nodes); give {} >= 3 (6 or more for errors "
-        "under ~7%)",
+        "{}: the smallest grain has {:.2g} nodes per diameter: under 3 a grain is 1 to 8 lattice nodes and a sphere "
+        "array's drag is off by tens of percent (docs/measurement-log.md, stability); give {} >= 3, 6 or more for "
+        "the errors validation measures (its sc_drag cases)",
         scene, n, key));
   // The measured errors per scheme and resolution are validation's (sc_drag_* cases, docs/measured-results.md).
   const double order = lbm::scheme_info("solid_boundary", solid_boundary).claimed_order;
   Progress::warn(
       "{}: the smallest grain has {:.1f} nodes per diameter (fewer than 6): {}'s drag error falls like 1/N^{:g} only "
-      "once a grain spans many nodes; below 6 expect errors above 7% (validation's sc_drag cases) and a staircase "
-      "surface that can close pore throats; raise {}",
+      "once a grain spans many nodes; below 6 expect errors of several percent (validation's sc_drag cases, "
+      "docs/measured-results.md) and a staircase surface that can close pore throats; raise {}",
       scene, n, solid_boundary, order, key);
 }
 

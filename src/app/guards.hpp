@@ -22,9 +22,9 @@ namespace qs::app {
 double warn_if_high_mach(const std::string& scene, const lbm::PeakVelocityInput& in);
 
 // Warns when the smallest grain has fewer than 6 nodes per diameter; names the resolution key.
-// solid_boundary selects which measured sc-drag errors are quoted. Below 3 nodes it refuses
-// (InputError): a grain is then 1 to 8 voxels and the sc drag is off by -29% (2.5 nodes) to -84%
-// (1.9 nodes, one voxel), against +6% at 3 (tests/integration/stability).
+// solid_boundary names the scheme whose order the warning quotes. Below 3 nodes it refuses
+// (InputError): a grain is then 1 to 8 voxels (tests/integration/stability; the figures are in
+// docs/measurement-log.md).
 void warn_if_underresolved(const std::string& scene, double nodes_per_d_min, const std::string& solid_boundary,
                            const std::string& key);
 

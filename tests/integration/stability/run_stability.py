@@ -185,8 +185,8 @@ def main():
          expect_exit(2, "drive.pressure_drop")),
     ]
     cases += [
-        # Under 3 nodes a grain is 1-8 voxels: measured K = 0.70 at 1.9 nodes (-84%), 3.06 at 2.5
-        # (-29%): refused by the guard, naming the key.
+        # Under 3 nodes a grain is 1-8 voxels (the drag then off by tens of percent; figures in
+        # docs/measurement-log.md): refused by the guard, naming the key.
         ("sc_2_nodes_refused", sc, {"lattice.nodes_per_d_min": 2}, expect_exit(2, "lattice.nodes_per_d_min")),
         # A sphere cut by the periodic boundary: a shift by whole nodes (6 of the 13-node cell moves
         # the centre from the cell's middle to its corner, cut by all three periodic faces) is an
