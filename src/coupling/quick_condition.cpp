@@ -250,7 +250,9 @@ GrainSet grain_set(const dem::Grains& g, const QuickSpec& sp) {
 
 // Stage 1: the sample at rest under its submerged weight (i = 0); the DEM's reference state.
 dem::RelaxResult settle_at_rest(dem::Simulation& sim, const GrainSet& gs, const dem::RelaxCriteria& relax, Progress& pr) {
-  sim.set_body_forces(gs.weight);
+  // The lattice pressure is the excess over hydrostatic: the grains feel gravity less buoyancy.
+  sim.remove_force_contribution("gravity");
+  sim.set_force_contribution("submerged_weight", gs.weight);
   dem::RelaxProgress rp(relax);
   const auto rel = sim.relax(relax, [&](long long steps, const dem::Equilibrium& e) {
     pr.tick("dem_rest", rp.status(steps, e), "  dem relax at i = 0: step {:>8}  unbalanced {:.2e}  kinetic {:.2e}", steps,
@@ -416,9 +418,16 @@ class Ramp {
   RampPoint evaluate(dem::Simulation& s, double i) const {
     RampPoint p;
     p.i = i;
-    const auto f = forces_at(i);
-    for (std::size_t k = 0; k < f.size(); ++k) p.total_force_z += f[k][2] - gs_.weight[k][2];
-    s.set_body_forces(f);
+    // The seepage forces at gradient i: the reference's scaled by i/i_ref, or a solve at i.
+    const bool solve = sp_.recompute_forces && i > 0;
+    std::vector<Vec3> seepage = solve ? solved_seepage(i) : ref_.force;
+    const double scale = solve ? 1.0 : i / i_ref_;
+    std::vector<Vec3> f(seepage.size());  // the grains' whole non-contact force, as the DEM sums it
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      f[k] = gs_.weight[k] + scale * seepage[k];
+      p.total_force_z += f[k][2] - gs_.weight[k][2];
+    }
+    s.set_force_contribution("seepage", std::move(seepage), scale);
     relax(s, p);
     p.max_displacement = s.max_displacement();
     p.lifted_fraction = lifted(s);
@@ -430,17 +439,9 @@ class Ramp {
   }
 
  private:
-  // Submerged weight plus the seepage forces at gradient i: the reference's scaled, or solved anew.
-  std::vector<Vec3> forces_at(double i) const {
-    const std::size_t N = gs_.d.size();
-    std::vector<Vec3> f(N);
-    if (sp_.recompute_forces && i > 0) {
-      const auto s = bed_.solve(drive_.gradient(i), pr_, {}, fmt::format("lbm_ramp_i{:.4g}", i));
-      for (std::size_t k = 0; k < N; ++k) f[k] = gs_.weight[k] + s.force[k];
-    } else {
-      for (std::size_t k = 0; k < N; ++k) f[k] = gs_.weight[k] + (i / i_ref_) * ref_.force[k];
-    }
-    return f;
+  // The seepage forces of a flow solved at gradient i (QuickSpec::recompute_forces).
+  std::vector<Vec3> solved_seepage(double i) const {
+    return bed_.solve(drive_.gradient(i), pr_, {}, fmt::format("lbm_ramp_i{:.4g}", i)).force;
   }
   double lifted(const dem::Simulation& s) const {
     std::size_t n = 0;

@@ -111,17 +111,46 @@ void Simulation::set_law(const ContactLaw& law) {
   history_pending_ = false;
 }
 
-void Simulation::set_body_forces(std::vector<Vec3> forces) {
+void Simulation::set_force_contribution(const std::string& name, std::vector<Vec3> forces, double scale) {
   if (forces.size() != g_.size())
-    throw std::invalid_argument("dem::Simulation::set_body_forces: one force per grain expected");
-  body_ = std::move(forces);
+    throw std::invalid_argument("dem::Simulation: force contribution '" + name + "': one force per grain expected");
+  auto it = std::find_if(contributions_.begin(), contributions_.end(), [&](const auto& c) { return c.name == name; });
+  if (it != contributions_.end()) *it = {name, std::move(forces), scale};
+  else contributions_.push_back({name, std::move(forces), scale});
+  sum_contributions();
+}
+
+void Simulation::remove_force_contribution(const std::string& name) {
+  std::erase_if(contributions_, [&](const auto& c) { return c.name == name; });
+  sum_contributions();
+}
+
+// In the contributions' order: the first as it is, then body += scale x each next one, so that one
+// contribution is the sum bit for bit (zeros' signs included) and two are a + s b.
+void Simulation::sum_contributions() {
+  body_.assign(g_.size(), Vec3::Zero());
+  for (std::size_t c = 0; c < contributions_.size(); ++c) {
+    const auto& k = contributions_[c];
+    for (std::size_t i = 0; i < g_.size(); ++i) {
+      if (c == 0) body_[i] = k.scale == 1.0 ? k.forces[i] : Vec3(k.scale * k.forces[i]);
+      else body_[i] = body_[i] + k.scale * k.forces[i];
+    }
+  }
   forces_valid_ = false;
 }
 
+void Simulation::set_body_forces(std::vector<Vec3> forces) {
+  if (forces.size() != g_.size())
+    throw std::invalid_argument("dem::Simulation::set_body_forces: one force per grain expected");
+  contributions_.clear();
+  set_force_contribution("body", std::move(forces));
+}
+
 void Simulation::use_gravity() {
-  body_.resize(g_.size());
-  for (std::size_t i = 0; i < g_.size(); ++i) body_[i] = Vec3(0.0, 0.0, -g_.m[i] * opt_.gravity);
-  forces_valid_ = false;
+  std::vector<Vec3> g(g_.size());
+  for (std::size_t i = 0; i < g_.size(); ++i) g[i] = Vec3(0.0, 0.0, -g_.m[i] * opt_.gravity);
+  contributions_.clear();
+  set_force_contribution("gravity", std::move(g));
 }
 
 void Simulation::set_reference() { disp_.assign(g_.size(), Vec3::Zero()); }

@@ -20,6 +20,8 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -88,10 +90,16 @@ class Simulation {
   void set_friction(double mu) { law_.friction = mu; forces_valid_ = false; }
   void set_law(const ContactLaw& law);  // a change of scheme clears the contact history
 
-  // The total non-contact force per grain (N), replacing the default m g along -z. The coupling
-  // passes submerged weight plus hydrodynamic forces here. Size must match the grain count.
+  // The non-contact force on each grain (N) is the sum of named contributions, in the order each
+  // was first set; "gravity" (m g along -z) is there from the start. set_force_contribution sets or
+  // replaces one, scale x forces (the coupling replaces gravity by the submerged weight and adds
+  // the reference seepage forces scaled to the gradient), remove_force_contribution drops one.
+  // One force per grain.
+  void set_force_contribution(const std::string& name, std::vector<Vec3> forces, double scale = 1.0);
+  void remove_force_contribution(const std::string& name);
+  // The total non-contact force per grain, as the one contribution left.
   void set_body_forces(std::vector<Vec3> forces);
-  void use_gravity();  // back to m g along -z
+  void use_gravity();  // back to gravity alone, m g along -z
   const std::vector<Vec3>& body_forces() const { return body_; }
 
   // One leapfrog step: forces at x(t) with v(t) predicted as v(t - dt/2) + (dt/2) a(t - dt), then
@@ -136,7 +144,14 @@ class Simulation {
   double dt_ = 0.0, t_contact_ = 0.0, skin_ = 0.0;
   double time_ = 0.0;
   long long steps_ = 0;
-  std::vector<Vec3> body_;
+  std::vector<Vec3> body_;  // the sum of contributions_
+  struct Contribution {
+    std::string name;
+    std::vector<Vec3> forces;
+    double scale = 1.0;
+  };
+  std::vector<Contribution> contributions_;
+  void sum_contributions();
   std::vector<Vec3> disp_;        // since reference
   std::vector<Vec3> since_build_;  // displacement since the last neighbour build
   std::vector<Vec3> acc_, ang_acc_;  // accelerations of the last step (for the velocity prediction)
