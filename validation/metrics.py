@@ -72,19 +72,25 @@ def _rows(path):
         return list(csv.DictReader(f))
 
 
+def provenance_sha256(path):
+    """(recorded, actual) sha256 of a stored file: recorded is what the provenance.json beside it
+    lists under "outputs" (None when there is none), actual the file's."""
+    path = Path(path)
+    prov = path.parent / "provenance.json"
+    want = json.loads(prov.read_text()).get("outputs", {}).get(path.name, {}).get("sha256") if prov.exists() else None
+    return want, hashlib.sha256(path.read_bytes()).hexdigest()
+
+
 def _verified(path):
     """A stored data file whose sha256 is recorded in the provenance.json beside it (its "outputs"):
     the path, or a RuntimeError (the case then fails naming it) when the bytes differ or none is
     recorded."""
-    path = Path(path)
-    prov = path.parent / "provenance.json"
-    want = json.loads(prov.read_text()).get("outputs", {}).get(path.name, {}).get("sha256") if prov.exists() else None
+    want, got = provenance_sha256(path)
     if want is None:
         raise RuntimeError(f"{path}: no sha256 for it in a provenance.json beside it")
-    got = hashlib.sha256(path.read_bytes()).hexdigest()
     if got != want:
         raise RuntimeError(f"{path}: sha256 {got[:12]}... differs from its provenance.json's {want[:12]}...: regenerate it")
-    return path
+    return Path(path)
 
 
 def _spheres(path):

@@ -248,13 +248,10 @@ def check_provenance(case, path):
     if not prov.exists():
         return ""
     meta = json.loads(prov.read_text())
-    out = meta.get("outputs", {}).get(path.name)
-    if out and "sha256" in out:
-        import hashlib
-        got = hashlib.sha256(path.read_bytes()).hexdigest()
-        if got != out["sha256"]:
-            raise CaseError(f"{case.name}: {path} has sha256 {got[:12]}..., its provenance.json records "
-                            f"{out['sha256'][:12]}...: regenerate the reference (reference_cases/regenerate.py)")
+    want, got = metrics.provenance_sha256(path)
+    if want is not None and got != want:
+        raise CaseError(f"{case.name}: {path} has sha256 {got[:12]}..., its provenance.json records "
+                        f"{want[:12]}...: regenerate the reference (reference_cases/regenerate.py)")
     if meta.get("complete") is False:
         return f" [reference incomplete: {meta.get('note', '')[:120]}]"
     return ""

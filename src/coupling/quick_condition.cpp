@@ -148,7 +148,8 @@ SampleGeometry measure_sample(const std::vector<geometry::Sphere>& spheres, doub
   }
   const double H = G.grain_top;
   G.surface = geometry::surface_profile(spheres, lx, ly, kSurfaceSpacing * d_min);
-  G.bulk_porosity = band_porosity(spheres, G.area, d_max, H - d_max);
+  const auto [band_lo, band_hi] = bulk_band_limits(d_max, H);
+  G.bulk_porosity = band_porosity(spheres, G.area, band_lo, band_hi);
   if (top == SampleTop::bulk_equivalent && !(G.bulk_porosity < 1))
     throw InputError(fmt::format("the sample ({:.4g} mm high) is too thin for a bulk band one d_max ({:.4g} mm) from "
                                  "the floor and from the top: sample.top = \"bulk_equivalent\" has no bulk porosity; "
@@ -584,8 +585,9 @@ void detect(QuickResult& R, RampSweep sweep, const Ramp& ramp, const QuickSpec& 
   const std::size_t N = gs.d.size();
   std::vector<double> fz(N);
   for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
-  R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, gs.d_max, R.grain_top - gs.d_max, sp.rho_s, sp.rho_w, sp.g,
-                     R.i_ref, R.i_c_intersection);
+  const auto [band_lo, band_hi] = bulk_band_limits(gs.d_max, R.grain_top);
+  R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, band_lo, band_hi, sp.rho_s, sp.rho_w, sp.g, R.i_ref,
+                     R.i_c_intersection);
   R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * gs.d_sum / double(N) / sp.nu;
 }
 

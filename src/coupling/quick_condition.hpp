@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -145,6 +146,8 @@ struct BulkBand {
   double i_c_analytic = 0;      // (rho_s - rho_w)(1 - porosity)/rho_w
   double i_c_local = 0;         // intersection i_c x gradient_ratio: the band's own gradient at the onset
 };
+// The band's limits: [d_max, grain_top - d_max] (empty when the sample is under 2 d_max high).
+inline std::pair<double, double> bulk_band_limits(double d_max, double grain_top) { return {d_max, grain_top - d_max}; }
 // positions/diameters/fz per grain (fz of the reference flow at mean gradient i_ref), the
 // sample's horizontal area; the band [z_lo, z_hi].
 BulkBand bulk_band(const std::vector<Vec3>& positions, const std::vector<double>& diameters,

@@ -13,9 +13,8 @@ double expected_peak_velocity(const PeakVelocityInput& in) {
   const double G = std::abs(in.gradient), L = in.length;
   if (in.nu <= 0 || L <= 0) return 0;
   if (in.channel || in.porosity >= 1) return G * L * L / (8 * in.nu);
-  const double e = in.porosity;
-  const double U = G * L * L * e * e * e / (180 * (1 - e) * (1 - e) * in.nu);
-  return 3 * U / e;
+  const double U = kozeny_carman_permeability(L, in.porosity) * G / in.nu;  // Darcy
+  return 3 * U / in.porosity;
 }
 
 double estimate_steady_steps(double length, double diffusivity, double tol) {
