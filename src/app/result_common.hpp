@@ -11,6 +11,7 @@
 #include "app/output_dir.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
+#include "dem/contact_laws.hpp"
 #include "io/json_out.hpp"
 #include "lbm/registry.hpp"
 #include "scene/flow_scene.hpp"
@@ -74,6 +75,7 @@ inline scene::SchemeNames registered_schemes() {
     if (i.tau_free_steady) n.tau_free_steady.push_back(name);
     if (!i.conserves_mass) n.leaking.push_back(name);
   }
+  for (const auto& l : dem::contact_law_keys()) n.contact_laws.push_back({l.name, l.keys});
   return n;
 }
 

@@ -146,7 +146,7 @@ void write_grains(OutputDir& out, std::vector<Table>& tables, const dem::Simulat
 
 RunOutput run_packing(const scene::Reader& scene, const RunOptions& opt) {
   Stopwatch total;
-  const scene::PackingScene sc = scene::read_packing_scene(scene);
+  const scene::PackingScene sc = scene::read_packing_scene(scene, registered_schemes());
   if (!(sc.gravity.g > 0.0)) scene.fail("gravity.g", "must be > 0 for a deposition");
   refuse_implausible_grain_size(scene, sc.grains.d_min, sc.grains.d_max, "grains.d_min", "grains.d_max");
   scene.finish();

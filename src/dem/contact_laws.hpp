@@ -1,7 +1,8 @@
 #pragma once
 // The contact laws' registry: a law is one header in schemes/ with its card (kName, the scene's
 // contact.scheme; kTangentialHistory, whether it carries state from step to step; check(), its
-// parameters; force(), the contact force from ContactKinematics) and one entry in this list.
+// parameters; kKeys, the [contact] keys only it reads, which the scene reader reads for it alone;
+// force(), the contact force from ContactKinematics) and one entry in this list.
 // Nothing outside the registry tests a law's name: the contact sweep reads the card.
 #include <string>
 #include <string_view>
@@ -35,6 +36,17 @@ std::vector<std::string> contact_law_names(LawList<L...>) {
   return {std::string(L::kName)...};
 }
 inline std::vector<std::string> contact_law_names() { return contact_law_names(ContactLaws{}); }
+
+// Each law's name and the [contact] keys only it reads (its kKeys), in the registry's order.
+struct ContactLawKeys {
+  std::string name;
+  std::vector<std::string> keys;
+};
+template <class... L>
+std::vector<ContactLawKeys> contact_law_keys(LawList<L...>) {
+  return {ContactLawKeys{L::kName, std::vector<std::string>(L::kKeys.begin(), L::kKeys.end())}...};
+}
+inline std::vector<ContactLawKeys> contact_law_keys() { return contact_law_keys(ContactLaws{}); }
 
 // Throws std::invalid_argument for an unknown name (listing the known ones) or the law's own
 // parameters out of range.

@@ -28,6 +28,7 @@ struct KindSpec {
   std::string kind;
   std::string toml;
   std::vector<Dimension> dims;
+  bool contact = false;  // reads [contact]: one more dimension, a branch per contact law the registry knows
 };
 
 // The templates: small scenes that run as they are (seconds to a minute or two on 2 cores), and
@@ -72,8 +73,8 @@ d_max = 0.8e-3
 lx = 2.0e-3
 ly = 2.0e-3
 )",
-       {{"grains.placement", false, "\"grid\"", {{"\"cloud\"", {}, {"grains.placement=\"cloud\""}}}},
-        {"contact.scheme", false, "\"paper\"", {{"\"spring\"", {}, {"contact.scheme=\"spring\""}}}}}},
+       {{"grains.placement", false, "\"grid\"", {{"\"cloud\"", {}, {"grains.placement=\"cloud\""}}}}},
+       true},
       {"quick_condition",
        R"(kind = "quick_condition"
 name = "quick"
@@ -102,15 +103,26 @@ count = 3
          "",
          {{"", {"grains.count", "grains.d_min", "grains.d_max", "grains.seed"}, {"grains.file=\"spheres.csv\""}}}},
         {"grains.placement", false, "\"grid\"", {{"\"cloud\"", {}, {"grains.placement=\"cloud\""}}}},
-        {"contact.scheme", false, "\"paper\"", {{"\"spring\"", {}, {"contact.scheme=\"spring\""}}}},
-        {"lattice.accuracy", true, "", {{"", {}, {"lattice.accuracy=\"balanced\""}}}}}},
+        {"lattice.accuracy", true, "", {{"", {}, {"lattice.accuracy=\"balanced\""}}}}},
+       true},
   };
   return s;
 }
 
-const KindSpec& spec(const std::string& kind) {
-  for (const auto& s : specs())
-    if (s.kind == kind) return s;
+// The kind's template and dimensions, with contact.scheme's branches from the registry's laws.
+KindSpec spec(const std::string& kind, const SchemeNames& names) {
+  for (auto s : specs())
+    if (s.kind == kind) {
+      if (s.contact) {
+        const std::string base = ContactSpec{}.scheme;
+        Dimension d{"contact.scheme", false, fmt::format("\"{}\"", base), {}};
+        for (const auto& law : names.contact_laws)
+          if (law.name != base)
+            d.options.push_back({fmt::format("\"{}\"", law.name), {}, {fmt::format("contact.scheme=\"{}\"", law.name)}});
+        s.dims.push_back(std::move(d));
+      }
+      return s;
+    }
   throw InputError(fmt::format("unknown scene kind '{}' (one of: {})", kind, fmt::join(scene_kinds(), ", ")));
 }
 
@@ -197,13 +209,13 @@ void read_kind_scene(const Reader& r, const std::string& kind, const SchemeNames
   if (kind == "flow")
     read_flow_scene(r, names);
   else if (kind == "packing")
-    read_packing_scene(r);
+    read_packing_scene(r, names);
   else
     read_quick_scene(r, names);
 }
 
 KindReference key_reference(const std::string& kind, const SchemeNames& names) {
-  const KindSpec& s = spec(kind);
+  const KindSpec s = spec(kind, names);
   // runs[0]: the template; then one per option, each tagged with its dimension and option.
   struct Run {
     std::vector<KeyRecord> recs;

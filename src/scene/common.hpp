@@ -1,11 +1,42 @@
 #pragma once
 // Scene sections shared by several kinds.
 #include <string>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "scene/reader.hpp"
 
 namespace qs::scene {
+
+// Names the registries know; the driver passes them in so that scene/ stays free of lbm/ and dem/.
+struct SchemeNames {
+  std::vector<std::string> collision, solid_boundary, pressure_boundary;
+  // schemes whose steady state does not move with tau (SchemeInfo::tau_free_steady)
+  std::vector<std::string> tau_free_steady;
+  bool is_tau_free(const std::string& name) const {
+    for (const auto& n : tau_free_steady)
+      if (n == name) return true;
+    return false;
+  }
+  // schemes that leak mass (SchemeInfo::conserves_mass false): no state extrapolation by default
+  std::vector<std::string> leaking;
+  bool conserves_mass(const std::string& name) const {
+    for (const auto& n : leaking)
+      if (n == name) return false;
+    return true;
+  }
+  // contact laws (dem/contact_laws.hpp), each with the [contact] keys only it reads (its kKeys)
+  struct ContactLaw {
+    std::string name;
+    std::vector<std::string> keys;
+  };
+  std::vector<ContactLaw> contact_laws;
+  std::vector<std::string> contact_law_names() const {
+    std::vector<std::string> v;
+    for (const auto& l : contact_laws) v.push_back(l.name);
+    return v;
+  }
+};
 
 struct FluidSpec {
   double density = 1000.0;              // kg/m^3

@@ -10,25 +10,6 @@
 
 namespace qs::scene {
 
-// Names the registry knows; the driver passes them in so that scene/ stays free of lbm/.
-struct SchemeNames {
-  std::vector<std::string> collision, solid_boundary, pressure_boundary;
-  // schemes whose steady state does not move with tau (SchemeInfo::tau_free_steady)
-  std::vector<std::string> tau_free_steady;
-  bool is_tau_free(const std::string& name) const {
-    for (const auto& n : tau_free_steady)
-      if (n == name) return true;
-    return false;
-  }
-  // schemes that leak mass (SchemeInfo::conserves_mass false): no state extrapolation by default
-  std::vector<std::string> leaking;
-  bool conserves_mass(const std::string& name) const {
-    for (const auto& n : leaking)
-      if (n == name) return false;
-    return true;
-  }
-};
-
 // [lattice] accuracy = "fast" | "balanced" | "accurate": defaults for the solid boundary and the
 // resolution, from the measured trade-off (validation/tradeoff.py; the figures are in
 // docs/measurement-log.md, "Accuracy presets"); every key can still be set on its own and wins.

@@ -1,5 +1,6 @@
 #include "scene/packing_scene.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 namespace qs::scene {
@@ -46,38 +47,65 @@ BoxSpec read_box(const Reader& r, double d_max) {
   return b;
 }
 
-ContactSpec read_contact(const Reader& r) {
+namespace {
+
+// The [contact] keys a law reads on its own (SchemeNames::ContactLaw::keys, from the law's kKeys):
+// read where the scene's law declares them, refused where it does not (they would do nothing).
+struct LawKey {
+  const char* leaf;
+  double ContactSpec::*field;
+  const char* unit;
+  Range range;
+  const char* meaning;
+};
+const LawKey kLawKeys[] = {
+    {"tangential_viscosity", &ContactSpec::tangential_viscosity, "N s/m", Range::non_negative(),
+     "tangential viscosity eta regularizing Coulomb friction (capped for stability)"},
+    {"tangential_stiffness_ratio", &ContactSpec::tangential_stiffness_ratio, "", Range::positive(),
+     "tangential over normal stiffness k_s / k_n"},
+    {"tangential_damping", &ContactSpec::tangential_damping, "", Range::half_open(0.0, 1.0),
+     "tangential damping ratio alpha_t"},
+};
+
+void read_law_keys(const Reader& r, const SchemeNames& names, ContactSpec& c) {
+  const auto declares = [](const SchemeNames::ContactLaw& law, const std::string& leaf) {
+    return std::find(law.keys.begin(), law.keys.end(), leaf) != law.keys.end();
+  };
+  const auto& laws = names.contact_laws;
+  const auto own = std::find_if(laws.begin(), laws.end(), [&](const auto& l) { return l.name == c.scheme; });
+  for (const auto& k : kLawKeys) {
+    const std::string key = std::string("contact.") + k.leaf;
+    if (own != laws.end() && declares(*own, k.leaf)) {
+      // the tangential damping ratio defaults to the normal one
+      const bool from_damping = k.field == &ContactSpec::tangential_damping;
+      c.*k.field = r.number(key, c.*k.field, k.unit, k.range, {k.meaning, from_damping ? "contact.damping" : ""});
+    } else if (r.has(key)) {
+      std::vector<std::string> users;
+      for (const auto& l : laws)
+        if (declares(l, k.leaf)) users.push_back(fmt::format("\"{}\"", l.name));
+      r.fail(key, fmt::format("is used only by contact.scheme = {} (this scene's is \"{}\")", fmt::join(users, " or "), c.scheme));
+    }
+  }
+}
+
+}  // namespace
+
+ContactSpec read_contact(const Reader& r, const SchemeNames& names) {
   ContactSpec c;
   c.normal_stiffness = r.number("contact.normal_stiffness", c.normal_stiffness, "N/m", Range::positive(),
                                 {"normal spring k_n (1e4: overlaps ~1e-5 d under a sub-mm sample's weight)"});
   c.damping = r.number("contact.damping", c.damping, "", Range::half_open(0.0, 1.0),
                        {"normal damping ratio alpha (0.5: restitution 0.16, settles fast)"});
-  c.tangential_viscosity = r.number("contact.tangential_viscosity", c.tangential_viscosity, "N s/m", Range::non_negative(),
-                                    {"tangential viscosity eta regularizing Coulomb friction (capped for stability)"});
   c.friction = r.number("contact.friction", c.friction, "", Range::non_negative(), {"Coulomb friction coefficient after deposition"});
   c.deposition_friction = r.number("contact.deposition_friction", c.deposition_friction, "", Range::non_negative(),
                                    {"friction coefficient while depositing (0: a dense sample)"});
   c.time_step_fraction = r.number("contact.time_step_fraction", c.time_step_fraction, "", {0.0, 0.5, true, false},
                                   {"DEM time step as a fraction of the contact duration t_c"});
-  c.scheme = r.choice("contact.scheme", contact_scheme_names(), c.scheme,
+  c.scheme = r.choice("contact.scheme", names.contact_law_names(), c.scheme,
                       {"paper: the 2009 law (no tangential spring); spring: Cundall-Strack spring, dashpot and slider (YADE's ViscElMat)"});
   c.tangential_damping = c.damping;
-  if (c.scheme == "spring") {
-    c.tangential_stiffness_ratio =
-        r.number("contact.tangential_stiffness_ratio", c.tangential_stiffness_ratio, "", Range::positive(),
-                 {"tangential over normal stiffness k_s / k_n"});
-    c.tangential_damping = r.number("contact.tangential_damping", c.damping, "", Range::half_open(0.0, 1.0),
-                                     {"tangential damping ratio alpha_t", "contact.damping"});
-  } else {
-    for (const char* key : {"contact.tangential_stiffness_ratio", "contact.tangential_damping"})
-      if (r.has(key)) r.fail(key, fmt::format("is used only by contact.scheme = \"spring\" (this scene's is \"{}\")", c.scheme));
-  }
+  read_law_keys(r, names, c);
   return c;
-}
-
-const std::vector<std::string>& contact_scheme_names() {
-  static const std::vector<std::string> names{"paper", "spring"};
-  return names;
 }
 
 RelaxSpec read_relax(const Reader& r) {
@@ -91,12 +119,12 @@ RelaxSpec read_relax(const Reader& r) {
   return s;
 }
 
-PackingScene read_packing_scene(const Reader& r) {
+PackingScene read_packing_scene(const Reader& r, const SchemeNames& names) {
   PackingScene s;
   s.name = read_name(r, "packing");
   s.grains = read_grains(r);
   s.box = read_box(r, s.grains.d_max);
-  s.contact = read_contact(r);
+  s.contact = read_contact(r, names);
   s.gravity = read_gravity(r);
   s.slices = read_slices(r);
   s.relax = read_relax(r);

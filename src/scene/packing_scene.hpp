@@ -50,9 +50,9 @@ struct ContactSpec {
   double tangential_stiffness_ratio = 2.0 / 7.0;  // contact.tangential_stiffness_ratio, k_s / k_n > 0 ("spring" only)
   double tangential_damping = 0.5;    // contact.tangential_damping, alpha_t in [0, 1) ("spring" only; default contact.damping)
 };
-// The accepted values of contact.scheme (dem::contact_law_names() spells the same; a test checks).
-const std::vector<std::string>& contact_scheme_names();
-ContactSpec read_contact(const Reader& r);
+// contact.scheme from the laws the registry knows (names.contact_laws), and the keys only the
+// chosen law reads.
+ContactSpec read_contact(const Reader& r, const SchemeNames& names);
 
 struct RelaxSpec {
   double unbalanced_force_ratio = 1.0e-3;  // relax.unbalanced_force_ratio: mean unbalanced / mean contact force
@@ -72,6 +72,6 @@ struct PackingScene {
   RelaxSpec relax;
 };
 // Reads every section of a packing scene (does not call finish(): the driver does).
-PackingScene read_packing_scene(const Reader& r);
+PackingScene read_packing_scene(const Reader& r, const SchemeNames& names);
 
 }  // namespace qs::scene

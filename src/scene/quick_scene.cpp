@@ -91,7 +91,7 @@ QuickScene read_quick_scene(const Reader& r, const SchemeNames& names) {
   QuickScene s;
   s.name = read_name(r, "quick_condition");
   read_sample_grains(r, s);
-  s.contact = read_contact(r);
+  s.contact = read_contact(r, names);
   s.relax = read_relax(r);
   s.gravity = read_gravity(r);
   if (!(s.gravity.g > 0)) r.fail("gravity.g", "must be > 0: the quick condition is a balance against weight");

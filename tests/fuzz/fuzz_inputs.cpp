@@ -17,6 +17,7 @@
 #include "lbm/schemes.hpp"
 #include "scene/catalog.hpp"
 #include "scene/common.hpp"
+#include "dem/contact_laws.hpp"
 #include "scene/flow_scene.hpp"
 #include "scene/packing_scene.hpp"
 #include "scene/quick_scene.hpp"
@@ -30,11 +31,13 @@ const qs::scene::SchemeNames& names() {
                              qs::lbm::names(qs::lbm::infos(qs::lbm::SolidBoundaries{})),
                              qs::lbm::names(qs::lbm::infos(qs::lbm::PressureBoundaries{})),
                              {},
+                             {},
                              {}};
     for (const auto& i : qs::lbm::all_schemes()) {
       if (i.tau_free_steady) s.tau_free_steady.emplace_back(i.name);
       if (!i.conserves_mass) s.leaking.emplace_back(i.name);
     }
+    for (const auto& l : qs::dem::contact_law_keys()) s.contact_laws.push_back({l.name, l.keys});
     return s;
   }();
   return n;
@@ -45,7 +48,7 @@ void read_scene(const qs::scene::Reader& r) {
   r.check_known(qs::scene::known_keys(qs::scene::key_reference(kind, names())));
   qs::scene::read_name(r, "unnamed");
   if (kind == "flow") qs::scene::read_flow_scene(r, names());
-  else if (kind == "packing") qs::scene::read_packing_scene(r);
+  else if (kind == "packing") qs::scene::read_packing_scene(r, names());
   else qs::scene::read_quick_scene(r, names());
   r.finish();
 }

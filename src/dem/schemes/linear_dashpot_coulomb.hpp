@@ -34,6 +34,7 @@
 // first order for the velocity-dependent terms (as in YADE's NewtonIntegrator).
 // ---------------------------------------------------------------------------------------------
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/types.hpp"
@@ -60,10 +61,12 @@ inline ContactForce linear_dashpot_coulomb(const ContactLaw& p, double gap, doub
   return out;
 }
 
-// The registry's card (dem/contact_laws.hpp): no state between steps.
+// The registry's card (dem/contact_laws.hpp): no state between steps; of the [contact] keys
+// beyond the shared ones (stiffness, damping, friction) it reads the tangential viscosity.
 struct LinearDashpotCoulomb {
   static constexpr const char* kName = "paper";
   static constexpr bool kTangentialHistory = false;
+  static constexpr std::array<const char*, 1> kKeys{"tangential_viscosity"};
   static void check(const ContactLaw&) {}
   static ContactForce force(const ContactLaw& p, const ContactKinematics& k, Vec3& /*history*/) {
     return linear_dashpot_coulomb(p, k.gap, k.gap_rate, k.n, k.v_t, k.reduced_mass, k.sliding_mass, k.dt);

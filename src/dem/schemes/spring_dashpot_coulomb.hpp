@@ -38,6 +38,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/types.hpp"
@@ -76,10 +77,11 @@ inline ContactForce spring_dashpot_coulomb(const ContactLaw& p, double gap, doub
 }
 
 // The registry's card (dem/contact_laws.hpp): the tangential spring is the contact's history,
-// carried from step to step.
+// carried from step to step; it reads the spring's stiffness and damping ratios.
 struct SpringDashpotCoulomb {
   static constexpr const char* kName = "spring";
   static constexpr bool kTangentialHistory = true;
+  static constexpr std::array<const char*, 2> kKeys{"tangential_stiffness_ratio", "tangential_damping"};
   static void check(const ContactLaw& p) {
     if (!(p.tangential_stiffness_ratio > 0.0) || !(p.tangential_damping_ratio() >= 0.0 && p.tangential_damping_ratio() < 1.0))
       throw std::invalid_argument("dem::Simulation: tangential spring parameters out of range");

@@ -22,13 +22,20 @@ lx = 2.4e-3
 ly = 2.4e-3
 )";
 
+// The contact laws as the driver passes them (app/result_common.hpp): from dem's registry.
+qs::scene::SchemeNames laws() {
+  qs::scene::SchemeNames n;
+  for (const auto& l : qs::dem::contact_law_keys()) n.contact_laws.push_back({l.name, l.keys});
+  return n;
+}
+
 // Reads kBase with one override; returns the InputError message ("" if none).
 std::string error_of(const std::string& set) {
   auto r = Reader::from_string(kBase, "t.toml");
   if (!set.empty()) r.apply_override(set);
   try {
     (void)qs::scene::read_kind(r);
-    (void)qs::scene::read_packing_scene(r);
+    (void)qs::scene::read_packing_scene(r, laws());
     r.finish();
   } catch (const qs::InputError& e) {
     return e.what();
@@ -40,7 +47,7 @@ std::string error_of(const std::string& set) {
 TEST(PackingScene, DefaultsFromGrainsAndBoxOnly) {
   auto r = Reader::from_string(kBase, "t.toml");
   EXPECT_EQ(qs::scene::read_kind(r), "packing");
-  const auto s = qs::scene::read_packing_scene(r);
+  const auto s = qs::scene::read_packing_scene(r, laws());
   r.finish();
   EXPECT_EQ(s.grains.beta_a, 2.0);
   EXPECT_EQ(s.contact.deposition_friction, 0.0);
@@ -66,8 +73,8 @@ TEST(PackingScene, BadInputNamesTheKeyOnOneLine) {
 }
 
 TEST(PackingScene, ContactSchemeNamesAndKeys) {
-  // The scene's names are dem's (scene/ cannot include dem/, so the list is spelled twice).
-  EXPECT_EQ(qs::scene::contact_scheme_names(), qs::dem::contact_law_names());
+  // The scene reads the names and each law's own keys from the registry's cards.
+  EXPECT_EQ(laws().contact_law_names(), qs::dem::contact_law_names());
   for (const auto& name : qs::dem::contact_law_names()) {
     qs::dem::ContactLaw law;
     law.scheme = name;
@@ -84,10 +91,21 @@ TEST(PackingScene, ContactSchemeNamesAndKeys) {
   EXPECT_NE(error_of("contact.tangential_stiffness_ratio=0.3").find("contact.tangential_stiffness_ratio"),
             std::string::npos);
   EXPECT_NE(error_of("contact.tangential_damping=0.3").find("contact.scheme"), std::string::npos);
+  // ... and the paper law's own key under the spring law.
+  {
+    auto rr = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\ntangential_viscosity = 2.0\n", "t.toml");
+    try {
+      (void)qs::scene::read_packing_scene(rr, laws());
+      ADD_FAILURE() << "contact.tangential_viscosity accepted under the spring law";
+    } catch (const qs::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("contact.tangential_viscosity"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("\"paper\""), std::string::npos) << e.what();
+    }
+  }
 
   auto r = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\ndamping = 0.3\n", "t.toml");
   (void)qs::scene::read_kind(r);
-  auto s = qs::scene::read_packing_scene(r);
+  auto s = qs::scene::read_packing_scene(r, laws());
   r.finish();
   EXPECT_EQ(s.contact.scheme, "spring");
   EXPECT_EQ(s.contact.tangential_damping, 0.3);  // defaults to the normal damping ratio
@@ -95,7 +113,7 @@ TEST(PackingScene, ContactSchemeNamesAndKeys) {
   r = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\ntangential_stiffness_ratio = 0.5\n"
                                   "tangential_damping = 0.1\n", "t.toml");
   (void)qs::scene::read_kind(r);
-  s = qs::scene::read_packing_scene(r);
+  s = qs::scene::read_packing_scene(r, laws());
   r.finish();
   EXPECT_EQ(s.contact.tangential_stiffness_ratio, 0.5);
   EXPECT_EQ(s.contact.tangential_damping, 0.1);
@@ -103,18 +121,18 @@ TEST(PackingScene, ContactSchemeNamesAndKeys) {
   for (const char* bad : {"contact.tangential_stiffness_ratio=0", "contact.tangential_damping=1.0"}) {
     auto rr = Reader::from_string(kBase + "[contact]\nscheme = \"spring\"\n", "t.toml");
     rr.apply_override(bad);
-    EXPECT_THROW((void)qs::scene::read_packing_scene(rr), qs::InputError) << bad;
+    EXPECT_THROW((void)qs::scene::read_packing_scene(rr, laws()), qs::InputError) << bad;
   }
 }
 
 TEST(PackingScene, PlacementAndCloudKeys) {
   auto r = Reader::from_string(kBase, "t.toml");
-  auto s = qs::scene::read_packing_scene(r);
+  auto s = qs::scene::read_packing_scene(r, laws());
   EXPECT_EQ(s.grains.placement, "grid");  // the paper's protocol stays the default
   r = Reader::from_string(kBase, "t.toml");
   r.apply_override("grains.placement=\"cloud\"");
   (void)qs::scene::read_kind(r);
-  s = qs::scene::read_packing_scene(r);
+  s = qs::scene::read_packing_scene(r, laws());
   r.finish();
   EXPECT_EQ(s.grains.placement, "cloud");
   EXPECT_EQ(s.grains.cloud_solid_fraction, 0.25);  // deposit.py's CLOUD_SOLID_FRACTION
@@ -122,7 +140,7 @@ TEST(PackingScene, PlacementAndCloudKeys) {
   r.apply_override("grains.placement=\"cloud\"");
   r.apply_override("grains.cloud_solid_fraction=0.3");
   (void)qs::scene::read_kind(r);
-  s = qs::scene::read_packing_scene(r);
+  s = qs::scene::read_packing_scene(r, laws());
   r.finish();
   EXPECT_EQ(s.grains.cloud_solid_fraction, 0.3);
 
@@ -137,7 +155,7 @@ TEST(PackingScene, PlacementAndCloudKeys) {
     rr.apply_override("grains.placement=\"cloud\"");
     rr.apply_override(bad);
     try {
-      (void)qs::scene::read_packing_scene(rr);
+      (void)qs::scene::read_packing_scene(rr, laws());
       ADD_FAILURE() << bad << " accepted";
     } catch (const qs::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("grains.cloud_solid_fraction"), std::string::npos) << e.what();

@@ -7,7 +7,8 @@
 using namespace qs::scene;
 
 namespace {
-const SchemeNames kNames{{"bgk", "trt"}, {"halfway_bounce_back", "bouzidi"}, {"zou_he"}, {"trt", "halfway_bounce_back"}, {}};
+const SchemeNames kNames{{"bgk", "trt"}, {"halfway_bounce_back", "bouzidi"}, {"zou_he"}, {"trt", "halfway_bounce_back"}, {},
+                          {{"paper", {"tangential_viscosity"}}, {"spring", {"tangential_stiffness_ratio", "tangential_damping"}}}};
 const char* kBase = R"(kind = "flow"
 [geometry]
 type = "sphere_array"

@@ -14,7 +14,8 @@
 using namespace qs::scene;
 
 namespace {
-const SchemeNames kNames{{"bgk", "trt"}, {"halfway_bounce_back", "bouzidi"}, {"zou_he"}, {"trt", "halfway_bounce_back"}, {}};
+const SchemeNames kNames{{"bgk", "trt"}, {"halfway_bounce_back", "bouzidi"}, {"zou_he"}, {"trt", "halfway_bounce_back"}, {},
+                          {{"paper", {"tangential_viscosity"}}, {"spring", {"tangential_stiffness_ratio", "tangential_damping"}}}};
 
 // The message of the InputError that reading the scene (checked against its kind's keys) throws.
 std::string error_of(const std::string& toml, const std::string& kind) {
