@@ -71,13 +71,16 @@ dem::Grains place(const scene::GrainsSpec& grains, const std::vector<double>& di
 }
 }  // namespace
 
+dem::ContactLaw contact_law(const scene::ContactSpec& c, double friction) {
+  return {c.normal_stiffness, c.damping, c.tangential_viscosity, friction, c.scheme, c.tangential_stiffness_ratio, c.tangential_damping};
+}
+
 Deposition deposit(const scene::GrainsSpec& grains, const scene::BoxSpec& box, const scene::ContactSpec& contact,
                    const scene::RelaxSpec& relax, double gravity, Progress& progress,
                    const std::function<void(const dem::Simulation&)>& on_placed) {
   const dem::BetaGrading grading{grains.d_min, grains.d_max, grains.beta_a, grains.beta_b};
   const auto diameters = dem::sample_diameters(grading, static_cast<std::size_t>(grains.count), grains.seed);
-  dem::ContactLaw law{contact.normal_stiffness, contact.damping, contact.tangential_viscosity, contact.deposition_friction,
-                    contact.scheme, contact.tangential_stiffness_ratio, contact.tangential_damping};
+  const dem::ContactLaw law = contact_law(contact, contact.deposition_friction);
   dem::SimulationOptions so;
   so.time_step_fraction = contact.time_step_fraction;
   so.gravity = gravity;

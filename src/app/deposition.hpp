@@ -24,6 +24,8 @@ struct StageReport {
 io::Json finite_or_null(double v);
 io::Json stage_json(const StageReport& s);
 dem::RelaxCriteria relax_criteria(const scene::RelaxSpec& r);
+// The scene's [contact] as dem's law, at the given friction (deposition's or the sample's).
+dem::ContactLaw contact_law(const scene::ContactSpec& c, double friction);
 StageReport relax_stage(dem::Simulation& sim, const std::string& name, const dem::RelaxCriteria& c, Progress& progress);
 
 struct Deposition {

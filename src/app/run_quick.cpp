@@ -63,9 +63,9 @@ bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRo
                 trial_sweep_rate(sc.lattice),
                 {fmt::format("the reference solve; then {} warm-started linearity solves, and the DEM: {}, a ramp of {} "
                              "gradients (not estimated)",
-                             sc.linearity.size(), rows.empty() ? fmt::format("deposition of {} grains", d.size())
+                             sc.gradient.linearity.size(), rows.empty() ? fmt::format("deposition of {} grains", d.size())
                                                                : fmt::format("{} grains from {}", rows.size(), sc.grains_file->string()),
-                             sc.i_steps)});
+                             sc.gradient.steps)});
   return true;
 }
 
@@ -123,43 +123,29 @@ StartingGrains starting_grains(const scene::QuickScene& sc, const scene::Reader&
   return g;
 }
 
-// The scene's keys as the pipeline's spec (the hooks and the grains are the caller's).
+// The pipeline's spec: the scene's sections it reads as they are, the others in dem's and lbm's
+// types (the hooks and the grains are the caller's).
 coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
   coupling::QuickSpec q;
+  q.fluid = sc.fluid;
+  q.gravity = sc.gravity;
+  q.slices = sc.slices;
+  q.gradient = sc.gradient;
+  q.onset = sc.onset;
   q.box = {sc.box.lx, sc.box.ly};
-  q.law = {sc.contact.normal_stiffness, sc.contact.damping, sc.contact.tangential_viscosity, sc.contact.friction,
-           sc.contact.scheme, sc.contact.tangential_stiffness_ratio, sc.contact.tangential_damping};
+  q.law = contact_law(sc.contact, sc.contact.friction);
   q.dem_options.time_step_fraction = sc.contact.time_step_fraction;
   q.dem_options.gravity = sc.gravity.g;
   q.relax = relax_criteria(sc.relax);
   q.rho_s = sc.grains.density;
-  q.rho_w = sc.fluid.density;
-  q.nu = sc.fluid.kinematic_viscosity;
-  q.g = sc.gravity.g;
-  q.slices = sc.slices.count;
   q.sample_top = sc.sample_top == "highest_grain"  ? coupling::SampleTop::highest_grain
                  : sc.sample_top == "mean_surface" ? coupling::SampleTop::mean_surface
                                                    : coupling::SampleTop::bulk_equivalent;
   q.nodes_per_d_min = sc.nodes_per_d_min;
   q.buffer_nodes = sc.buffer_nodes;
   q.schemes = {sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary, sc.lattice.precision};
-  q.params.tau = sc.lattice.tau;
-  q.params.magic = sc.lattice.magic;
-  q.params.bulk_tau = sc.lattice.bulk_tau;
-  q.steady.max_steps = sc.flow.max_steps;
-  q.steady.tolerance = sc.flow.tolerance;
-  q.steady.check_every = sc.flow.check_every;
-  q.steady.extrapolation_order = sc.extrapolation;
-  q.i_max = sc.i_max;
-  q.i_steps = sc.i_steps;
-  q.i_ref = sc.i_ref;
-  q.linearity_factors = sc.linearity;
-  q.recompute_forces = sc.recompute_forces;
-  q.motion_threshold = sc.motion_threshold;
-  q.window_steps = sc.window_steps;
-  q.bulk_fraction = sc.bulk_fraction;
-  q.ramp_relax_steps = sc.ramp_relax_steps;
-  q.bisection_steps = sc.bisection_steps;
+  q.params = {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau};
+  q.steady = coupling::quick_steady_options(sc.flow);
   q.keep_fields = sc.output.fields;
   q.keep_ramp_grains = sc.output.ramp_series;
   return q;

@@ -242,7 +242,7 @@ GrainSet grain_set(const dem::Grains& g, const QuickSpec& sp) {
     G.d_max = std::max(G.d_max, d);
     G.d_sum += d;
     G.d.push_back(d);
-    G.submerged_weight.push_back((sp.rho_s - sp.rho_w) * (M_PI * d * d * d / 6) * sp.g);
+    G.submerged_weight.push_back((sp.rho_s - sp.fluid.density) * (M_PI * d * d * d / 6) * sp.gravity.g);
     G.weight.push_back(Vec3(0, 0, -G.submerged_weight.back()));
   }
   G.weight_total = std::accumulate(G.submerged_weight.begin(), G.submerged_weight.end(), 0.0);
@@ -291,8 +291,8 @@ FixedBed make_bed(const QuickSpec& sp, const std::vector<geometry::Sphere>& sphe
   fb.slab_hi = lat.slab_hi;
   fb.schemes = sp.schemes;
   fb.params = sp.params;
-  fb.rho = sp.rho_w;
-  fb.nu = sp.nu;
+  fb.rho = sp.fluid.density;
+  fb.nu = sp.fluid.kinematic_viscosity;
   fb.steady = sp.steady;
   if (!(fb.steady.velocity_tolerance > 0)) fb.steady.velocity_tolerance = 10 * fb.steady.tolerance;
   return FixedBed(std::move(fb));
@@ -333,7 +333,7 @@ double lattice_sample_porosity(const FixedBed& bed, const BedLattice& lat, const
 // flow is as close to Stokes flow as at tau = 1 (and the ramp's linear scaling as exact) whatever
 // tau is chosen for convergence.
 double reference_gradient(const QuickSpec& sp, const FixedBed& bed, int n_slab, const Drive& drive) {
-  if (sp.i_ref > 0) return sp.i_ref;
+  if (sp.gradient.reference > 0) return sp.gradient.reference;
   const double nu_ratio = std::min(1.0, bed.units().nu_lu() / (0.5 / 3.0));
   return bed.units().force_density_to_si(sp.reference_density_variation * nu_ratio * nu_ratio / (3.0 * n_slab)) /
          (drive.gamma_w * drive.to_slab);
@@ -395,12 +395,12 @@ LinearityCheck linearity_at(double i, const FixedBedSolution& s, const FixedBedS
 Linearity check_linearity(FixedBed& bed, const QuickSpec& sp, const FixedBedSolution& ref, double i_ref,
                           const Drive& drive, const GrainSet& gs, Progress& pr) {
   Linearity L;
-  for (double factor : sp.linearity_factors) {
+  for (double factor : sp.gradient.linearity) {
     const double i = factor * i_ref;
     pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
     const auto s = bed.solve(drive.gradient(i), pr, {}, fmt::format("lbm_linearity_{:g}x", factor));
     double per_grain = 0;
-    L.checks.push_back(linearity_at(i, s, ref, i_ref, gs, sp.nu, per_grain, pr));
+    L.checks.push_back(linearity_at(i, s, ref, i_ref, gs, sp.fluid.kinematic_viscosity, per_grain, pr));
     L.total = std::max(L.total, std::abs(L.checks.back().total_ratio - 1));
     L.per_grain = std::max(L.per_grain, per_grain);
   }
@@ -414,13 +414,13 @@ class Ramp {
   Ramp(const QuickSpec& sp, FixedBed& bed, const FixedBedSolution& ref, double i_ref, const Drive& drive,
        const GrainSet& gs, double sample_length, Progress& pr)
       : sp_(sp), bed_(bed), ref_(ref), i_ref_(i_ref), drive_(drive), gs_(gs), dL_(sample_length),
-        pr_(pr), threshold_(sp.motion_threshold * gs.d_min) {}
+        pr_(pr), threshold_(sp.onset.motion_threshold * gs.d_min) {}
 
   RampPoint evaluate(dem::Simulation& s, double i) const {
     RampPoint p;
     p.i = i;
     // The seepage forces at gradient i: the reference's scaled by i/i_ref, or a solve at i.
-    const bool solve = sp_.recompute_forces && i > 0;
+    const bool solve = sp_.gradient.recompute_forces && i > 0;
     std::vector<Vec3> seepage = solve ? solved_seepage(i) : ref_.force;
     const double scale = solve ? 1.0 : i / i_ref_;
     std::vector<Vec3> f(seepage.size());  // the grains' whole non-contact force, as the DEM sums it
@@ -432,8 +432,8 @@ class Ramp {
     relax(s, p);
     p.max_displacement = s.max_displacement();
     p.lifted_fraction = lifted(s);
-    p.moving = p.lifted_fraction > sp_.bulk_fraction;
-    if (!p.moving) p.stress = s.stress_profile(sp_.slices, 0.0, dL_);
+    p.moving = p.lifted_fraction > sp_.onset.bulk_fraction;
+    if (!p.moving) p.stress = s.stress_profile(sp_.slices.count, 0.0, dL_);
     else average_window(s, p);
     if (sp_.keep_ramp_grains) keep_grains(s, f, p);
     return p;
@@ -453,11 +453,11 @@ class Ramp {
   // forces exceed the weight).
   void relax(dem::Simulation& s, RampPoint& p) const {
     const long long every = std::max<long long>(1, sp_.relax.check_every);
-    const long long cap = std::min<long long>(sp_.relax.max_steps, sp_.ramp_relax_steps);
+    const long long cap = std::min<long long>(sp_.relax.max_steps, sp_.onset.max_relax_steps);
     while (p.dem_steps < cap) {
       s.run(every);
       p.dem_steps += every;
-      if (lifted(s) > sp_.bulk_fraction) break;
+      if (lifted(s) > sp_.onset.bulk_fraction) break;
       const auto e = s.equilibrium();
       if (e.unbalanced_force_ratio < sp_.relax.unbalanced_force_ratio && e.kinetic_ratio < sp_.relax.kinetic_ratio) {
         p.converged = true;
@@ -467,9 +467,9 @@ class Ramp {
   }
   void average_window(dem::Simulation& s, RampPoint& p) const {
     std::vector<std::vector<dem::SliceStress>> samples;
-    s.run(sp_.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp_.slices, 0.0, dL_)); },
-          std::max<long long>(1, sp_.window_steps / kWindowSamples));
-    p.dem_steps += sp_.window_steps;
+    s.run(sp_.onset.window_steps, [&](const dem::Simulation& ss) { samples.push_back(ss.stress_profile(sp_.slices.count, 0.0, dL_)); },
+          std::max<long long>(1, sp_.onset.window_steps / kWindowSamples));
+    p.dem_steps += sp_.onset.window_steps;
     p.max_displacement = s.max_displacement();
     p.stress = average(samples);
   }
@@ -508,11 +508,11 @@ struct RampSweep {
 RampSweep sweep_ramp(const Ramp& ramp, dem::Simulation& sim, const QuickSpec& sp, double d_min, Progress& pr) {
   RampSweep R;
   R.last_static = sim;
-  for (int k = 0; k < sp.i_steps; ++k) {
-    const double i = sp.i_steps > 1 ? sp.i_max * k / (sp.i_steps - 1) : 0.0;
+  for (int k = 0; k < sp.gradient.steps; ++k) {
+    const double i = sp.gradient.steps > 1 ? sp.gradient.max * k / (sp.gradient.steps - 1) : 0.0;
     RampPoint p = ramp.evaluate(sim, i);
     pr.step("ramp",
-            {k + 1, double(k + 1) / sp.i_steps, double(sp.i_steps - k - 1), fmt::format("i = {:g} in {} gradients", sp.i_max, sp.i_steps),
+            {k + 1, double(k + 1) / sp.gradient.steps, double(sp.gradient.steps - k - 1), fmt::format("i = {:g} in {} gradients", sp.gradient.max, sp.gradient.steps),
              {{"i", i}, {"moving", p.moving ? 1.0 : 0.0}, {"lifted_fraction", p.lifted_fraction},
               {"max_displacement_d_min", p.max_displacement / d_min}, {"dem_steps", double(p.dem_steps)},
               {"sigma_zz_bottom", p.stress.front().sigma_zz}}},
@@ -559,36 +559,36 @@ void detect(QuickResult& R, RampSweep sweep, const Ramp& ramp, const QuickSpec& 
   R.ramp = std::move(sweep.points);
   R.sigma_bottom_0 = R.ramp.front().stress.front().sigma_zz;
   if (!(R.sigma_bottom_0 > 0)) throw std::runtime_error("no compressive stress at the bottom of the sample at i = 0");
-  const auto [lo, hi] = bisect_onset(ramp, sweep, sp.bisection_steps, pr);
+  const auto [lo, hi] = bisect_onset(ramp, sweep, sp.onset.bisection_steps, pr);
   R.i_c_motion_bracket_lo = lo;
   R.i_c_motion_bracket_hi = hi;
   R.i_c_motion = 0.5 * (lo + hi);
   if (std::isnan(lo))
     Progress::warn("no bulk motion up to the ramp's last gradient i = {:g} (more than {:g} % of the grains moving): "
                    "critical_gradient_motion is null; raise gradient.max (the classical i_c of this sample is {:.3g})",
-                   sp.i_max, 100 * sp.bulk_fraction, (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w);
+                   sp.gradient.max, 100 * sp.onset.bulk_fraction, (sp.rho_s - sp.fluid.density) * (1 - R.porosity_geometric) / sp.fluid.density);
   // Linear fits of the normalized slice stresses over the linear part of the ramp: the points at
   // which the relaxation reached equilibrium. A point that hit the relaxation cap has grains on
   // the move (the surface's, or a creeping bulk): its stress is a snapshot of a transient.
   for (auto& p : R.ramp) p.fitted = !p.moving && p.converged;
-  SliceDetectors D = fit_slices(R.ramp, sp.slices, R.sigma_bottom_0);
+  SliceDetectors D = fit_slices(R.ramp, sp.slices.count, R.sigma_bottom_0);
   R.fits = std::move(D.fits);
   R.i_c_intersection = D.intersection;
   R.i_c_intersection_spread = D.intersection_spread;
   R.i_c_zero_crossing = D.zero_crossing;
   R.i_c_zero_crossing_spread = D.zero_crossing_spread;
   R.i_c_terzaghi = D.terzaghi;
-  R.i_c_analytic = (sp.rho_s - sp.rho_w) * (1 - R.porosity_lattice) / sp.rho_w;
-  R.i_c_analytic_geometric = (sp.rho_s - sp.rho_w) * (1 - R.porosity_geometric) / sp.rho_w;
+  R.i_c_analytic = (sp.rho_s - sp.fluid.density) * (1 - R.porosity_lattice) / sp.fluid.density;
+  R.i_c_analytic_geometric = (sp.rho_s - sp.fluid.density) * (1 - R.porosity_geometric) / sp.fluid.density;
   R.i_c_force_balance = R.i_ref * R.submerged_weight_sample / R.reference.total[2];
   R.i_c_assembly_balance = R.i_ref * gs.weight_total / R.reference.total[2];
   const std::size_t N = gs.d.size();
   std::vector<double> fz(N);
   for (std::size_t k = 0; k < N; ++k) fz[k] = R.reference.force[k][2];
   const auto [band_lo, band_hi] = bulk_band_limits(gs.d_max, R.grain_top);
-  R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, band_lo, band_hi, sp.rho_s, sp.rho_w, sp.g, R.i_ref,
+  R.bulk = bulk_band(R.positions, R.diameters, fz, R.area, band_lo, band_hi, sp.rho_s, sp.fluid.density, sp.gravity.g, R.i_ref,
                      R.i_c_intersection);
-  R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * gs.d_sum / double(N) / sp.nu;
+  R.reynolds_at_analytic = R.reference.superficial_velocity * (R.i_c_analytic / R.i_ref) * gs.d_sum / double(N) / sp.fluid.kinematic_viscosity;
 }
 
 }  // namespace
@@ -616,7 +616,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   R.sample_length = G.sample_length;
   R.solid_above_sample = G.solid_above_sample;
   R.porosity_geometric = G.porosity_geometric;
-  R.submerged_weight_sample = (sp.rho_s - sp.rho_w) * sp.g * G.solid_volume_sample;
+  R.submerged_weight_sample = (sp.rho_s - sp.fluid.density) * sp.gravity.g * G.solid_volume_sample;
   add_stage(R, "dem_rest", sw);
   report_sample(G, sp.sample_top, N, rest.steps, pr);
 
@@ -625,7 +625,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   sw = Stopwatch();
   const BedLattice lat = bed_lattice(sp.box.lx, sp.box.ly, gs.d_min, R.grain_top, sp.nodes_per_d_min, sp.buffer_nodes);
   const int n_slab = lat.slab_hi - lat.slab_lo;
-  const Drive drive{sp.rho_w * sp.g, R.sample_length / (n_slab * lat.grid.dx)};
+  const Drive drive{sp.fluid.density * sp.gravity.g, R.sample_length / (n_slab * lat.grid.dx)};
   FixedBed bed = make_bed(sp, spheres, lat);
   R.units = bed.units();
   R.porosity_lattice = lattice_sample_porosity(bed, lat, G, sp.sample_top, gs.d_min, pr);

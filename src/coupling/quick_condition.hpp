@@ -18,6 +18,7 @@
 #include "geometry/surface.hpp"
 #include "lbm/solver.hpp"
 #include "lbm/steady.hpp"
+#include "scene/quick_scene.hpp"
 
 namespace qs::coupling {
 
@@ -39,50 +40,46 @@ namespace qs::coupling {
 //     includes the loose top.
 enum class SampleTop { bulk_equivalent, mean_surface, highest_grain };
 
-inline lbm::SteadyOptions quick_steady_options() {
+// The reference solve's options from the scene's [flow] solve: it stops when the extrapolated
+// distance to the steady state of the total force and of every grain's force is below the
+// tolerance, and of the flux below 10x that (the flux only enters the Reynolds number and the
+// permeability it reports) (lbm/steady.hpp; issue 14).
+inline lbm::SteadyOptions quick_steady_options(const scene::RunSpec& flow = scene::kQuickFlow) {
   lbm::SteadyOptions o;
-  o.max_steps = 100000;
   o.rule = lbm::StopRule::extrapolated;
-  o.tolerance = 1e-4;
+  o.max_steps = flow.max_steps;
+  o.tolerance = flow.tolerance;
+  o.check_every = flow.check_every;
+  o.extrapolation_order = flow.extrapolation;
   return o;
 }
 
 struct QuickSpec {
-  // DEM
+  // The scene's sections the pipeline reads as they are (scene/quick_scene.hpp holds their one
+  // set of defaults)...
+  scene::FluidSpec fluid;
+  scene::GravitySpec gravity;
+  scene::SlicesSpec slices;
+  scene::GradientSpec gradient;
+  scene::OnsetSpec onset;
+  // ... and those it reads in dem's and lbm's types (app/run_quick.cpp: quick_spec): no defaults here
   dem::Grains grains;  // at rest on the floor (deposited, or read from a file)
   dem::Box box;
   dem::ContactLaw law;
   dem::SimulationOptions dem_options;
   dem::RelaxCriteria relax;           // per gradient
-  double rho_s = 2600, rho_w = 1000, nu = 1e-6, g = kGravity;
-  int slices = 5;
-  SampleTop sample_top = SampleTop::bulk_equivalent;
-  // LBM
-  double nodes_per_d_min = 16;        // the paper's resolution, as scene::QuickScene's default
-  int buffer_nodes = 3;               // fluid layers below the floor and above the top grain
+  double rho_s = 0;                   // grains.density, kg/m^3
+  SampleTop sample_top = SampleTop::bulk_equivalent;  // sample.top
+  double nodes_per_d_min = 0;         // lattice.nodes_per_d_min
+  int buffer_nodes = 0;               // flow.buffer_nodes: fluid layers below the floor and above the top grain
   lbm::SchemeChoice schemes;
   lbm::CollisionParams params;
-  // The reference solve stops when the extrapolated distance to the steady state of the total
-  // force and of every grain's force is below 1e-4, and of the flux below 10x that unless
-  // velocity_tolerance says otherwise (the flux only enters the Reynolds number and the
-  // permeability it reports) (lbm/steady.hpp; issue 14).
   lbm::SteadyOptions steady = quick_steady_options();
   lbm::SteadyHooks reference_hooks;  // checkpoints of the reference solve, or one to resume from
-  // Ramp
-  double i_max = 1.5;
-  int i_steps = 31;                   // gradients 0, i_max/(n-1), ..., i_max
-  double i_ref = 0;                   // LBM reference gradient; 0: automatic (see below)
-  double reference_density_variation = 2e-3;  // automatic i_ref: 3 G_lu n_slab (the largest
-                                      // lattice density change the drive can build) equals this,
-                                      // times (nu_lu / nu_lu(tau = 1))^2 below tau = 1: the
-                                      // lattice Reynolds and Mach numbers of tau = 1, not above
-  std::vector<double> linearity_factors{4, 16};  // extra LBM solves at these multiples of i_ref
-  bool recompute_forces = false;
-  double motion_threshold = 0.1;      // displacement that counts as motion, fraction of d_min
-  double bulk_fraction = 0.5;         // the sample moves when this fraction of grains has moved
-  long long ramp_relax_steps = 200000;  // cap of one relaxation on the ramp
-  long long window_steps = 20000;     // averaging window once grains move
-  int bisection_steps = 4;            // refinement of the motion onset between two ramp points
+  // Automatic reference gradient (gradient.reference = 0): 3 G_lu n_slab (the largest lattice
+  // density change the drive can build) equals this, times (nu_lu / nu_lu(tau = 1))^2 below
+  // tau = 1: the lattice Reynolds and Mach numbers of tau = 1, not above
+  double reference_density_variation = 2e-3;
   // What app/ asks to be kept for its ParaView files: the reference solve's lattice fields
   // (QuickResult::reference_fields) and, per ramp gradient, the grains (RampPoint::grains).
   bool keep_fields = false;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <utility>
 
 namespace qs::scene {
 
@@ -43,6 +44,83 @@ LatticeSpec read_lattice(const Reader& r, const SchemeNames& names) {
   return l;
 }
 
+namespace {
+
+// The resolution of the grains, in every kind under one name (the old names still read, with a warning).
+double read_grain_nodes(const Reader& r, const char* old_key, double preset) {
+  const Doc doc{"lattice nodes per diameter of the smallest grain (of the spheres in an array)", "required, or lattice.accuracy's"};
+  r.alias(old_key, "lattice.nodes_per_d_min");
+  return preset > 0 ? r.number("lattice.nodes_per_d_min", preset, "", Range::closed(2, 10000), doc)
+                    : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), doc);
+}
+
+double read_length(const Reader& r, double fallback) {
+  return r.number("geometry.length", fallback, "m", Range::positive(),
+                  {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
+}
+
+void read_geometry(const Reader& r, const LatticeSpec&, ChannelGeometry& g) {
+  g.width = r.number("geometry.width", "m", Range::positive(), {"gap between the plates (along x)"});
+  g.nodes = int(r.integer("geometry.nodes_per_width", Range::closed(2, 100000), {"lattice nodes across the gap"}));
+  g.length = read_length(r, g.width);
+}
+
+void read_geometry(const Reader& r, const LatticeSpec&, DuctGeometry& g) {
+  g.side = r.number("geometry.side", "m", Range::positive(), {"side of the square section (x and y)"});
+  g.nodes = int(r.integer("geometry.nodes_per_side", Range::closed(2, 100000), {"lattice nodes across a side"}));
+  g.length = read_length(r, g.side);
+}
+
+// A curved wall with an exact answer (Hagen-Poiseuille): every wall distance q in (0, 1] occurs,
+// which a plane wall midway between nodes never tests.
+void read_geometry(const Reader& r, const LatticeSpec&, PipeGeometry& g) {
+  g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"inner diameter of the pipe"});
+  g.nodes_per_diameter = r.number("geometry.nodes_per_diameter", "", Range::closed(4, 100000),
+                                  {"lattice spacings across the pipe's diameter (fractional: the wall cuts links "
+                                   "at other distances)"});
+  g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes", {"shift of the pipe's axis against the lattice (x, y; z is ignored)"});
+  g.length = r.number("geometry.length", g.diameter, "m", Range::positive(),
+                      {"length over which drive.pressure_drop acts (the pipe runs one periodic layer: the drop "
+                       "is applied as the equivalent body force)", "the diameter"});
+}
+
+void read_geometry(const Reader& r, const LatticeSpec& lattice, SphereArrayGeometry& g) {
+  g.arrangement = r.choice("geometry.arrangement", {"sc", "bcc", "fcc"}, "sc",
+                           {"the array's unit cell: simple, body-centred or face-centred cubic"});
+  // the solid fraction at which the spheres touch
+  const double cmax = g.arrangement == "sc" ? M_PI / 6 : g.arrangement == "bcc" ? std::sqrt(3.0) * M_PI / 8 : std::sqrt(2.0) * M_PI / 6;
+  g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true},
+                              {"volume fraction of the spheres (below touching: pi/6 sc, sqrt(3) pi/8 bcc, sqrt(2) pi/6 fcc)"});
+  g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"diameter of the spheres (of a pipe: its bore)"});
+  g.nodes_per_diameter = read_grain_nodes(r, "geometry.nodes_per_diameter", lattice.accuracy.nodes);
+  g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
+                    {"shift of the spheres (a pipe's axis) against the lattice (tests how the result depends on "
+                     "where the walls cut)"});
+}
+
+void read_geometry(const Reader& r, const LatticeSpec& lattice, PackingGeometry& g) {
+  g.file = r.path("geometry.file", {"spheres CSV (x,y,z,d in m, a header line), e.g. a packing run's spheres.csv"});
+  const auto b = r.numbers("geometry.box", "m", Range::positive(),
+                           {"the box [lx, ly, lz]; x and y periodic, z the drive (with a pressure drop, fluid layers above and below)"});
+  if (b.size() != 3) r.fail("geometry.box", "expected [lx, ly, lz] in m, each > 0");
+  g.box = {b[0], b[1], b[2]};
+  g.nodes_per_d_min = read_grain_nodes(r, "geometry.nodes_per_d_min", lattice.accuracy.nodes_packing);
+}
+
+// geometry.type, one choice per alternative of Geometry (its kType), and that type's keys.
+template <std::size_t... I>
+Geometry read_geometry(const Reader& r, const LatticeSpec& lattice, std::index_sequence<I...>) {
+  const std::vector<std::string> types{std::variant_alternative_t<I, Geometry>::kType...};
+  const std::string type = r.choice("geometry.type", types,
+                                    Doc{"what the fluid flows through: plates, a square duct, a circular pipe, a periodic "
+                                        "array of spheres, a packing file"});
+  Geometry g;
+  ((type == types[I] ? (g.template emplace<I>(), read_geometry(r, lattice, std::get<I>(g)), 0) : 0), ...);
+  return g;
+}
+
+}  // namespace
+
 FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   FlowScene s;
   s.name = read_name(r, "flow");
@@ -50,63 +128,7 @@ FlowScene read_flow_scene(const Reader& r, const SchemeNames& names) {
   s.lattice = read_lattice(r, names);
   s.run = read_run(r, default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)));
   s.output = read_output(r, false);
-  auto& g = s.geometry;
-  g.type = r.choice("geometry.type", {"channel", "duct", "pipe", "sphere_array", "packing"},
-                    Doc{"what the fluid flows through: plates, a square duct, a circular pipe, a periodic array of "
-                        "spheres, a packing file"});
-  // The resolution of the grains, in every kind under one name (the old names still read, with a warning).
-  const Doc nodes_doc{"lattice nodes per diameter of the smallest grain (of the spheres in an array)",
-                      "required, or lattice.accuracy's"};
-  if (g.type == "channel") {
-    g.width = r.number("geometry.width", "m", Range::positive(), {"gap between the plates (along x)"});
-    g.nodes_per_width = int(r.integer("geometry.nodes_per_width", Range::closed(2, 100000),
-                                      {"lattice nodes across the gap"}));
-    g.length = r.number("geometry.length", g.width, "m", Range::positive(),
-                        {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
-  } else if (g.type == "duct") {
-    g.side = r.number("geometry.side", "m", Range::positive(), {"side of the square section (x and y)"});
-    g.nodes_per_side = int(r.integer("geometry.nodes_per_side", Range::closed(2, 100000),
-                                     {"lattice nodes across a side"}));
-    g.length = r.number("geometry.length", g.side, "m", Range::positive(),
-                        {"length along z (pressure drive only; a body force runs one periodic layer)", "the width or side"});
-  } else if (g.type == "pipe") {
-    // A curved wall with an exact answer (Hagen-Poiseuille): every wall distance q in (0, 1]
-    // occurs, which a plane wall midway between nodes never tests.
-    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"inner diameter of the pipe"});
-    g.nodes_per_diameter = r.number("geometry.nodes_per_diameter", "", Range::closed(4, 100000),
-                                    {"lattice spacings across the pipe's diameter (fractional: the wall cuts links "
-                                     "at other distances)"});
-    g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
-                      {"shift of the pipe's axis against the lattice (x, y; z is ignored)"});
-    g.length = r.number("geometry.length", g.diameter, "m", Range::positive(),
-                        {"length over which drive.pressure_drop acts (the pipe runs one periodic layer: the drop "
-                         "is applied as the equivalent body force)", "the diameter"});
-  } else if (g.type == "sphere_array") {
-    g.arrangement = r.choice("geometry.arrangement", {"sc", "bcc", "fcc"}, "sc",
-                             {"the array's unit cell: simple, body-centred or face-centred cubic"});
-    const double cmax = g.arrangement == "sc" ? M_PI / 6 : g.arrangement == "bcc" ? std::sqrt(3.0) * M_PI / 8
-                                                                                   : std::sqrt(2.0) * M_PI / 6;
-    g.solid_fraction = r.number("geometry.solid_fraction", "", Range{0.0, cmax, true, true},
-                                {"volume fraction of the spheres (below touching: pi/6 sc, sqrt(3) pi/8 bcc, sqrt(2) pi/6 fcc)"});
-    g.diameter = r.number("geometry.diameter", "m", Range::positive(), {"diameter of the spheres (of a pipe: its bore)"});
-    r.alias("geometry.nodes_per_diameter", "lattice.nodes_per_d_min");
-    g.nodes_per_diameter = s.lattice.accuracy.nodes > 0
-                               ? r.number("lattice.nodes_per_d_min", s.lattice.accuracy.nodes, "", Range::closed(2, 10000), nodes_doc)
-                               : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), nodes_doc);
-    g.offset = r.vec3("geometry.offset", {0, 0, 0}, "lattice nodes",
-                      {"shift of the spheres (a pipe's axis) against the lattice (tests how the result depends on "
-                       "where the walls cut)"});
-  } else {
-    g.file = r.path("geometry.file", {"spheres CSV (x,y,z,d in m, a header line), e.g. a packing run's spheres.csv"});
-    const auto b = r.numbers("geometry.box", "m", Range::positive(),
-                             {"the box [lx, ly, lz]; x and y periodic, z the drive (with a pressure drop, fluid layers above and below)"});
-    if (b.size() != 3) r.fail("geometry.box", "expected [lx, ly, lz] in m, each > 0");
-    g.box = {b[0], b[1], b[2]};
-    r.alias("geometry.nodes_per_d_min", "lattice.nodes_per_d_min");
-    g.nodes_per_d_min = s.lattice.accuracy.nodes_packing > 0
-                            ? r.number("lattice.nodes_per_d_min", s.lattice.accuracy.nodes_packing, "", Range::closed(2, 10000), nodes_doc)
-                            : r.number("lattice.nodes_per_d_min", "", Range::closed(2, 10000), nodes_doc);
-  }
+  s.geometry = read_geometry(r, s.lattice, std::make_index_sequence<std::variant_size_v<Geometry>>{});
   s.drive.pressure_drop = r.optional_number("drive.pressure_drop", "Pa", Range::non_negative(),
                                             {"pressure difference across the domain along z (give this or drive.body_force)"});
   s.drive.body_force = r.optional_number("drive.body_force", "N/m^3", Range::non_negative(),

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "scene/common.hpp"
@@ -37,28 +38,46 @@ struct LatticeSpec {
 // Reads [lattice] collision/tau/magic/solid_boundary/pressure_boundary/precision.
 LatticeSpec read_lattice(const Reader& r, const SchemeNames& names);
 
-struct GeometrySpec {
-  std::string type;  // channel | duct | pipe | sphere_array | packing
-  // channel
-  double width = 0;
-  int nodes_per_width = 0;
-  // duct
-  double side = 0;
-  int nodes_per_side = 0;
-  // channel/duct: length along z (pressure-driven only), m; default = width (side)
-  double length = 0;
-  // pipe: diameter (m) and nodes_per_diameter (may be fractional: where the wall cuts the links)
-  // sphere_array
+// [geometry]: one type per geometry.type, each with its own keys; the flow driver gives each its
+// lattice and what it reports (app/flow_geometry.hpp).
+struct ChannelGeometry {  // plates at x = 0 and x = width, periodic along y
+  static constexpr const char* kType = "channel";
+  double width = 0;  // m
+  int nodes = 0;     // geometry.nodes_per_width
+  double length = 0;  // along z (pressure-driven only), m; default the width
+};
+struct DuctGeometry {  // a square section, walls at x and y = 0 and side
+  static constexpr const char* kType = "duct";
+  double side = 0;   // m
+  int nodes = 0;     // geometry.nodes_per_side
+  double length = 0;  // along z (pressure-driven only), m; default the side
+};
+struct PipeGeometry {  // a circular pipe along z, one periodic layer
+  static constexpr const char* kType = "pipe";
+  double diameter = 0;  // m
+  double nodes_per_diameter = 0;  // may be fractional: where the wall cuts the links
+  std::array<double, 3> offset{0, 0, 0};  // of the axis, lattice nodes
+  double length = 0;  // over which drive.pressure_drop acts, m; default the diameter
+};
+struct SphereArrayGeometry {  // one periodic cell of an sc, bcc or fcc array
+  static constexpr const char* kType = "sphere_array";
   std::string arrangement = "sc";
   double solid_fraction = 0;
-  double diameter = 0;
-  double nodes_per_diameter = 0;
+  double diameter = 0;  // m
+  double nodes_per_diameter = 0;  // lattice.nodes_per_d_min
   std::array<double, 3> offset{0, 0, 0};  // lattice nodes
-  // packing
+};
+struct PackingGeometry {  // spheres from a file in a box, x and y periodic
+  static constexpr const char* kType = "packing";
   std::filesystem::path file;
-  std::array<double, 3> box{0, 0, 0};
+  std::array<double, 3> box{0, 0, 0};  // m
   double nodes_per_d_min = 0;
 };
+using Geometry = std::variant<ChannelGeometry, DuctGeometry, PipeGeometry, SphereArrayGeometry, PackingGeometry>;
+// geometry.type of a geometry (its kType)
+inline std::string geometry_type(const Geometry& g) {
+  return std::visit([](const auto& x) { return std::string(x.kType); }, g);
+}
 
 struct DriveSpec {
   std::optional<double> pressure_drop;  // Pa across the domain along z
@@ -69,7 +88,7 @@ struct FlowScene {
   std::string name;
   FluidSpec fluid;
   LatticeSpec lattice;
-  GeometrySpec geometry;
+  Geometry geometry;
   DriveSpec drive;
   RunSpec run;
   OutputSpec output;

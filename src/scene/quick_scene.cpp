@@ -42,13 +42,13 @@ void read_quick_lattice(const Reader& r, const SchemeNames& names, QuickScene& s
 }
 
 void read_gradient(const Reader& r, QuickScene& s) {
-  s.i_max = r.number("gradient.max", s.i_max, "", Range::positive(), {"the ramp's largest hydraulic gradient i"});
-  s.i_steps = int(r.integer("gradient.steps", s.i_steps, Range::closed(3, 100000), {"gradients on the ramp, 0 to gradient.max"}));
-  s.i_ref = r.number("gradient.reference", s.i_ref, "", Range::non_negative(),
+  s.gradient.max = r.number("gradient.max", s.gradient.max, "", Range::positive(), {"the ramp's largest hydraulic gradient i"});
+  s.gradient.steps = int(r.integer("gradient.steps", s.gradient.steps, Range::closed(3, 100000), {"gradients on the ramp, 0 to gradient.max"}));
+  s.gradient.reference = r.number("gradient.reference", s.gradient.reference, "", Range::non_negative(),
                        {"gradient of the LBM solve that the ramp scales (0: automatic, small enough for Stokes flow)"});
-  s.linearity = r.numbers("gradient.linearity", s.linearity, "x reference", Range::positive(),
+  s.gradient.linearity = r.numbers("gradient.linearity", s.gradient.linearity, "x reference", Range::positive(),
                           {"extra LBM solves, as multiples of the reference gradient, that check the forces scale with it"});
-  s.recompute_forces = r.boolean("gradient.recompute_forces", s.recompute_forces,
+  s.gradient.recompute_forces = r.boolean("gradient.recompute_forces", s.gradient.recompute_forces,
                                  {"solve the flow again at every gradient on the moved grains (slow) instead of scaling the reference"});
 }
 
@@ -64,7 +64,7 @@ void read_flow_solve(const Reader& r, const SchemeNames& names, QuickScene& s) {
                                 "force, relative (of the flux: 10x this)"});
   s.flow.check_every = r.integer("flow.check_every", s.flow.check_every, Range::closed(0, 1e9),
                                  {"LBM steps between convergence checks (0: automatic)"});
-  s.extrapolation = int(r.integer("flow.extrapolation", default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)),
+  s.flow.extrapolation = int(r.integer("flow.extrapolation", default_extrapolation(names.conserves_mass(s.lattice.solid_boundary)),
                                   Range::closed(0, 8),
                                   {"modes the steady solve extrapolates away every order + 2 windows (reduced rank "
                                    "extrapolation of the state, lbm/extrapolation.hpp; 0: off)", kExtrapolationDefault}));
@@ -73,15 +73,15 @@ void read_flow_solve(const Reader& r, const SchemeNames& names, QuickScene& s) {
 }
 
 void read_onset(const Reader& r, QuickScene& s) {
-  s.motion_threshold = r.number("onset.motion_threshold", s.motion_threshold, "d_min", Range::positive(),
+  s.onset.motion_threshold = r.number("onset.motion_threshold", s.onset.motion_threshold, "d_min", Range::positive(),
                                 {"a grain has moved when displaced by more than this"});
-  s.bulk_fraction = r.number("onset.bulk_fraction", s.bulk_fraction, "", Range{0.0, 1.0, true, true},
+  s.onset.bulk_fraction = r.number("onset.bulk_fraction", s.onset.bulk_fraction, "", Range{0.0, 1.0, true, true},
                              {"the sample moves when this fraction of its grains has moved"});
-  s.ramp_relax_steps = r.integer("onset.max_relax_steps", s.ramp_relax_steps, Range::closed(1, 1e12),
+  s.onset.max_relax_steps = r.integer("onset.max_relax_steps", s.onset.max_relax_steps, Range::closed(1, 1e12),
                                  {"DEM steps at most of one relaxation on the ramp"});
-  s.window_steps = r.integer("onset.window_steps", s.window_steps, Range::closed(1, 1e12),
+  s.onset.window_steps = r.integer("onset.window_steps", s.onset.window_steps, Range::closed(1, 1e12),
                              {"DEM steps over which motion is judged at each gradient"});
-  s.bisection_steps = int(r.integer("onset.bisection_steps", s.bisection_steps, Range::closed(0, 30),
+  s.onset.bisection_steps = int(r.integer("onset.bisection_steps", s.onset.bisection_steps, Range::closed(0, 30),
                                     {"bisections of the first moving step of the ramp, for the motion detector"}));
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // kind = "quick_condition": a packing (deposited from [grains], or read from grains.file), the
-// seepage flow through it, and the gradient ramp. Plain structs; the driver maps them onto the
-// coupling's QuickSpec.
+// seepage flow through it, and the gradient ramp. Plain structs holding the one set of defaults;
+// the pipeline (coupling::QuickSpec) takes the sections it reads as they are ([fluid], [gravity],
+// [slices], [gradient], [onset]) and the others in dem's and lbm's types (app/run_quick.cpp).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,6 +13,28 @@
 #include "scene/packing_scene.hpp"
 
 namespace qs::scene {
+
+// [gradient]: the ramp
+struct GradientSpec {
+  double max = 1.5;               // gradient.max
+  int steps = 31;                 // gradient.steps: 0, max/(steps - 1), ..., max
+  double reference = 0;           // gradient.reference: the LBM solve that the ramp scales (0: automatic)
+  std::vector<double> linearity{4, 16};  // gradient.linearity: extra LBM solves, multiples of the reference
+  bool recompute_forces = false;  // gradient.recompute_forces
+};
+
+// [onset]: when a grain, and the sample, count as moving
+struct OnsetSpec {
+  double motion_threshold = 0.1;       // onset.motion_threshold, fraction of d_min
+  double bulk_fraction = 0.5;          // onset.bulk_fraction: the sample moves when this fraction of grains moved
+  long long max_relax_steps = 200000;  // onset.max_relax_steps: cap of one relaxation on the ramp
+  long long window_steps = 20000;      // onset.window_steps: averaging window once grains move
+  int bisection_steps = 4;             // onset.bisection_steps: of the first moving step of the ramp
+};
+
+// [flow]'s solve: flow.max_steps, flow.tolerance (the extrapolated distance to the steady state,
+// relative), flow.check_every, flow.extrapolation (coupling::quick_steady_options applies them)
+inline constexpr RunSpec kQuickFlow{100000, 1e-4, 0, 3};
 
 struct QuickScene {
   std::string name;
@@ -30,24 +53,10 @@ struct QuickScene {
   FluidSpec fluid;
   LatticeSpec lattice;
   double nodes_per_d_min = 16;    // lattice.nodes_per_d_min
-  // [gradient]
-  double i_max = 1.5;             // gradient.max
-  int i_steps = 31;               // gradient.steps
-  double i_ref = 0;               // gradient.reference: the LBM solve that the ramp scales (0: automatic)
-  std::vector<double> linearity{4, 16};  // gradient.linearity: extra LBM solves, multiples of the reference
-  bool recompute_forces = false;  // gradient.recompute_forces
-  // [flow]
-  // flow.max_steps, flow.tolerance (the extrapolated distance to the steady state, relative),
-  // flow.check_every, as coupling::quick_steady_options
-  RunSpec flow{100000, 1e-4, 0, 3};
+  GradientSpec gradient;
+  RunSpec flow = kQuickFlow;
   int buffer_nodes = 3;           // flow.buffer_nodes
-  int extrapolation = 3;          // flow.extrapolation: the order of the state extrapolation (0: off)
-  // [onset]
-  double motion_threshold = 0.1;  // onset.motion_threshold, fraction of d_min
-  double bulk_fraction = 0.5;     // onset.bulk_fraction: the sample moves when this fraction of grains moved
-  long long ramp_relax_steps = 200000;  // onset.max_relax_steps: cap of one relaxation on the ramp
-  long long window_steps = 20000; // onset.window_steps
-  int bisection_steps = 4;        // onset.bisection_steps
+  OnsetSpec onset;
   OutputSpec output;              // [output]
 };
 

@@ -54,6 +54,7 @@ TEST(FixedBedSteady, ExtrapolatedRuleBoundsEveryGrain) {
       auto s = spec(tau);
       s.steady = qs::coupling::quick_steady_options();
       s.steady.tolerance = tol;
+      s.steady.extrapolation_order = 0;  // the decay rule alone (an extrapolation jump has no decay estimate)
       qs::coupling::FixedBed bed(s);
       const auto sol = bed.solve(10.0, quiet);
       ASSERT_TRUE(sol.converged);

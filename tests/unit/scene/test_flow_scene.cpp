@@ -23,7 +23,7 @@ TEST(FlowScene, AccuracyPresetSetsBoundaryAndResolution) {
   auto r = Reader::from_string(std::string(kBase) + "[lattice]\naccuracy = \"balanced\"\n");
   const auto s = read_flow_scene(r, kNames);
   EXPECT_EQ(s.lattice.solid_boundary, "bouzidi");
-  EXPECT_EQ(s.geometry.nodes_per_diameter, 12);
+  EXPECT_EQ(std::get<qs::scene::SphereArrayGeometry>(s.geometry).nodes_per_diameter, 12);
 }
 
 TEST(FlowScene, PackingsGetThePackingResolution) {
@@ -41,7 +41,7 @@ accuracy = "balanced"
 )");
   const auto s = read_flow_scene(r, kNames);
   EXPECT_EQ(s.lattice.solid_boundary, "bouzidi");
-  EXPECT_EQ(s.geometry.nodes_per_d_min, 16);
+  EXPECT_EQ(std::get<qs::scene::PackingGeometry>(s.geometry).nodes_per_d_min, 16);
 }
 
 TEST(FlowScene, ExplicitKeysOverrideThePreset) {
@@ -59,7 +59,7 @@ solid_boundary = "halfway_bounce_back"
 )"));
   const auto s = read_flow_scene(r2, kNames);
   EXPECT_EQ(s.lattice.solid_boundary, "halfway_bounce_back");
-  EXPECT_EQ(s.geometry.nodes_per_diameter, 20);
+  EXPECT_EQ(std::get<qs::scene::SphereArrayGeometry>(s.geometry).nodes_per_diameter, 20);
 }
 
 TEST(FlowScene, WithoutPresetTheResolutionIsRequired) {

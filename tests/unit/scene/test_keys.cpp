@@ -99,7 +99,7 @@ pressure_drop = 1e-4
   read_kind(r);
   const auto s = read_flow_scene(r, kNames);
   r.finish();
-  EXPECT_EQ(s.geometry.nodes_per_diameter, 9);
+  EXPECT_EQ(std::get<qs::scene::SphereArrayGeometry>(s.geometry).nodes_per_diameter, 9);
   ASSERT_EQ(qs::Progress::warnings().size(), 1u);
   EXPECT_NE(qs::Progress::warnings()[0].find("write 'lattice.nodes_per_d_min'"), std::string::npos);
   // The resolved scene uses the new name.
