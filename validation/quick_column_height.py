@@ -29,7 +29,6 @@ half's 0.94-1.01 of the median seepage force, lattice porosity 0.2664 against th
 import argparse
 import csv
 import json
-import subprocess
 import sys
 from pathlib import Path
 
@@ -85,8 +84,7 @@ def main():
     rows = []
     for n in a.layers:
         grains = runs / f"fcc_{n}layers.csv"
-        subprocess.run([sys.executable, str(GENERATOR), "--layers", str(n), "--out", str(grains)], check=True,
-                       capture_output=True)
+        qsrun.call(sys.executable, [GENERATOR, "--layers", n, "--out", grains], check=True, what=f"{GENERATOR.name}")
         run_dir = runs / f"L{n}"
         # LBM steps grow with the column (the pressure diffuses over its height): 60 layers need ~6e4.
         sets = [f"grains.file={grains}", f"flow.max_steps={max(100000, 2000 * n)}"]

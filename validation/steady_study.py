@@ -28,11 +28,12 @@ import csv
 import json
 import math
 import re
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
+
+import qsrun  # this folder is on sys.path
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -148,8 +149,9 @@ def mpe_steps(raw, windows, q_ref, f_ref, k, tol=1e-4):
 def run_driver(exe, args, cwd, log):
     cwd.mkdir(parents=True, exist_ok=True)
     print("  " + " ".join([Path(exe).name] + args), flush=True)
-    with open(cwd / log, "w") as out:
-        subprocess.run([str(exe)] + args, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, check=True)
+    r = qsrun.call(exe, args, cwd=cwd)
+    (cwd / log).write_text(r.stdout + r.stderr)
+    r.check(f"{Path(exe).name} in {cwd}")
 
 
 def analyse(case, label, d, q_ref, f_ref, old_tol, vel_tol):

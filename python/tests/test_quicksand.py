@@ -13,7 +13,6 @@ import importlib.util
 import json
 import math
 import os
-import subprocess
 import sys
 import tomllib
 from pathlib import Path
@@ -38,7 +37,9 @@ def _build_dir() -> Path:
 BUILD = _build_dir()
 CLI = BUILD / "bin" / "quicksand"
 sys.path.insert(0, str(BUILD / "python"))  # the module of the same build as the CLI
+sys.path.insert(0, str(ROOT / "validation"))
 
+import qsrun  # noqa: E402  (the harness's one runner)
 import quicksand  # noqa: E402
 
 # Fields that measure the run, not its result, the build's commit (test_version_matches_cli
@@ -52,11 +53,7 @@ def scene_path(rel: str) -> str:
 
 
 def cli_run(scene: str, out: Path, sets=()) -> dict:
-    cmd = [str(CLI), "run", scene, "--out", str(out), "--quiet"]
-    for s in sets:
-        cmd += ["--set", s]
-    subprocess.run(cmd, check=True, cwd=ROOT)
-    return json.loads((out / "result.json").read_text())
+    return qsrun.run(CLI, scene, out, sets, overwrite=False, cwd=ROOT, check=True).result()
 
 
 def strip_timing(j):
@@ -243,7 +240,7 @@ def test_bad_value_raises_input_error():
 
 def test_schemes_match_cli():
     # The module's cards are the command line's `schemes --json`, traits included.
-    out = subprocess.run([str(CLI), "schemes", "--json"], check=True, capture_output=True, text=True).stdout
+    out = qsrun.call(CLI, ["schemes", "--json"], check=True).stdout
     cli = json.loads(out)
     mod = quicksand.schemes()
     assert mod == cli and cli
@@ -257,13 +254,13 @@ def test_schemes_match_cli():
 def test_keys_and_template_match_cli():
     for args, text in ((["keys"], quicksand.keys()), (["keys", "--markdown"], quicksand.keys(markdown=True)),
                        (["template", "packing"], quicksand.template("packing"))):
-        assert subprocess.run([str(CLI), *args], check=True, capture_output=True, text=True).stdout == text
+        assert qsrun.call(CLI, args, check=True).stdout == text
     with pytest.raises(quicksand.InputError, match="unknown scene kind 'sand'"):
         quicksand.template("sand")
 
 
 def test_version_matches_cli():
-    out = subprocess.run([str(CLI), "--version"], check=True, capture_output=True, text=True).stdout
+    out = qsrun.call(CLI, ["--version"], check=True).stdout
     assert out.split()[:2] == ["quicksand", quicksand.__version__]
     assert quicksand.version() == quicksand.__version__
     assert f"commit {quicksand.commit()}\n" in out, (

@@ -18,7 +18,6 @@ Usage: check_paraview.py QUICKSAND WORKDIR
 """
 import csv
 import importlib
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -39,7 +38,7 @@ try:
     import vtk  # noqa: F401
 except ImportError:
     print("python3-vtk9 missing: installing it with scripts/install-deps.sh core")
-    subprocess.run([str(root / "scripts/install-deps.sh"), "core"], check=True)
+    print(qsrun.call(root / "scripts/install-deps.sh", ["core"], check=True).stdout)
     importlib.invalidate_caches()
     import vtk  # noqa: F401  (an ImportError here fails the test)
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
