@@ -8,7 +8,7 @@ SCHEMES ?= default
 # Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-sanitize try-scheme nightly fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height clean
+.PHONY: all deps build test test-sanitize try-scheme nightly fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height inertial-study clean
 
 all: build
 
@@ -108,6 +108,11 @@ ensemble: build
 # The critical gradient against the height of a homogeneous (FCC) column, 8 to 60 layers (~9 min).
 column-height: build
 	$(PY) validation/quick_column_height.py --bin $(BIN)
+
+# What the linear-force model costs at the physical gradient, four gradings (~25 min; issue 19).
+# Add --store to refit the law that flow.regime = "auto" uses (validation/inertial_small30).
+inertial-study: build
+	$(PY) validation/inertial_study.py --bin $(BIN)
 
 # What a lab puts in cron: the full validation (history appended, mutation table), the report page
 # whose first screen says what moved since the last run, and exit 1 when the latest run failed a

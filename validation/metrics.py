@@ -602,3 +602,80 @@ def openfoam_grain_forces(result, run_dir, args):
              f"quicksand converged {result.get('converged')} after {result.get('steps')} steps, reynolds {result.get('reynolds')}, "
              f"solid boundary {result['lattice']['solid_boundary']}"]
     return _gate(run_dir, "openfoam_grain_forces", checks, notes)
+
+
+# --- Beyond creeping flow (issue 19) -------------------------------------------------------------
+
+def fit_power(points):
+    """Least squares of ln y = ln c + p ln x over (x, y) > 0: c, p and the sd of the log residuals
+    (n - 2 degrees of freedom). validation/inertial_study.py fits the slice-load departure of the
+    inertial solves against Re with it; coupling::predicted_linear_error holds the result."""
+    pts = [(math.log(x), math.log(y)) for x, y in points if x > 0 and y > 0]
+    n = len(pts)
+    mx, my = sum(x for x, _ in pts) / n, sum(y for _, y in pts) / n
+    p = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+    c = math.exp(my - p * mx)
+    res = [y - (math.log(c) + p * x) for x, y in pts]
+    sd = math.sqrt(sum(e * e for e in res) / (n - 2)) if n > 2 else math.nan
+    return c, p, sd
+
+
+def inertial_law(rows):
+    """The slice-load law of inertial solves (validation/inertial_study.py's rows): fit_power of
+    slice_load_deviation against reynolds_kozeny over the converged ones."""
+    return fit_power([(float(r["reynolds_kozeny"]), float(r["slice_load_deviation"])) for r in rows
+                      if int(r["converged"])])
+
+
+def _stored_solves(path):
+    with open(_verified(_path(path)), newline="") as f:
+        return list(csv.DictReader(l for l in f if not l.startswith("#")))
+
+
+def inertial_checks(result, run_dir, args):
+    """flow.regime = "inertial" against the momentum balance and the stored study:
+      the regime ran inertial, with one solve per flow.inertial_gradients;
+      each solve's total seepage force over the scaled reference's, 1 within tol_total: at a
+        steady state the grains carry G V whatever the Reynolds number (the momentum balance),
+        so only the stop rules' distances (flow.tolerance each, on the total force) are left;
+      the law coupling::predicted_linear_error uses (result.json regime.law) is the fit of the
+        stored study (args.store, its sha256 checked) to 1e-6: a constant retyped into the code
+        is held to its source;
+      each solve's worst slice-load departure from linear against that law at Kozeny-Carman's Re
+        of its gradient (what "auto" knows before solving), within args.sigmas
+        sd of the fit's log residuals, for solves at Re >= args.re_min (below it the departure
+        sits at the lattice's tau-dependence, not the fluid's inertia)."""
+    reg = result["regime"]
+    checks = [_chk("regime that ran (1: inertial)", 1.0 if reg["ran"] == "inertial" else 0.0, 1.0, 0.5,
+                   "the case asks flow.regime = \"inertial\"", relative=False)]
+    solves = reg.get("solves", [])
+    want = len(args.get("gradients", [0.25, 0.5, 1.0, 1.5]))
+    checks.append(_chk("inertial solves", float(len(solves)), float(want), 0.5, "one per flow.inertial_gradients (a count)",
+                       relative=False))
+    checks.append(_chk("inertial solves that met their stop rule", float(sum(bool(s["converged"]) for s in solves)),
+                       float(len(solves)), 0.5, "an unconverged solve's forces are not a measurement (a count)",
+                       relative=False))
+    tol_total = float(args["tol_total"])
+    for s in solves:
+        checks.append(_chk(f"total seepage force / scaled reference at i = {s['i']:.4g} (Re {s['reynolds']:.3g})",
+                           s["total_ratio"], 1.0, tol_total,
+                           "momentum balance: sum F = G V at any Re; the two solves' stop tolerances (2 x 1e-4)"))
+    stored = _stored_solves(args["store"])
+    c, p, sd = inertial_law(stored)
+    law = reg["law"]
+    checks.append(_chk("regime.law coefficient vs the stored study's fit", law["coefficient"], c, 1e-6,
+                       f"the fit of {args['store']} ({len(stored)} solves)"))
+    checks.append(_chk("regime.law exponent vs the stored study's fit", law["exponent"], p, 1e-6,
+                       f"the fit of {args['store']}"))
+    sig = float(args["sigmas"])
+    for s in solves:
+        re = reg["reynolds_estimate"] * s["fraction_of_classical"]  # Kozeny-Carman's at the solve's gradient
+        if re < float(args["re_min"]):
+            continue
+        pred = law["coefficient"] * re ** law["exponent"]
+        checks.append(_chk(f"ln(slice-load departure / law) at Re {re:.3g} (Kozeny; solved {s['reynolds']:.3g})",
+                           math.log(s["slice_load_deviation"] / pred), 0.0, sig * sd,
+                           f"{sig:g} sd ({sd:.3f}) of the stored fit's log residuals", relative=False))
+    notes = [f"interpolation error (each interior solve from the others): {reg.get('interpolation_error_over_weight')} W'",
+             f"tau of the inertial solves {reg.get('tau')}; Re estimate at i_c {reg['reynolds_estimate']:.3g}"]
+    return _gate(run_dir, "inertial_checks", checks, notes)

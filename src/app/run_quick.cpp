@@ -131,6 +131,7 @@ coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
   q.gravity = sc.gravity;
   q.slices = sc.slices;
   q.gradient = sc.gradient;
+  q.regime = sc.regime;
   q.onset = sc.onset;
   q.box = {sc.box.lx, sc.box.ly};
   q.law = contact_law(sc.contact, sc.contact.friction);
@@ -270,11 +271,28 @@ void add_flow(io::Json& j, const scene::QuickScene& sc, const coupling::QuickRes
   j["reference_gradient"] = R.i_ref;
   j["reynolds_at_analytic_gradient"] = R.reynolds_at_analytic;
   j["linearity_deviation"] = {{"total", R.linearity_deviation_total}, {"per_grain", R.linearity_deviation_per_grain}};
-  io::Json lin = io::Json::array();
-  for (const auto& c : R.linearity)
-    lin.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio}, {"max_grain_deviation_over_weight", c.max_grain_deviation},
-                   {"reynolds", c.reynolds}, {"lbm_steps", c.steps}, {"error_estimate", finite(c.error_estimate)}});
-  j["linearity_checks"] = lin;
+  const auto checks = [&](const std::vector<coupling::LinearityCheck>& cs) {
+    io::Json a = io::Json::array();
+    for (const auto& c : cs)
+      a.push_back({{"i", c.i}, {"factor", c.i / R.i_ref}, {"total_ratio", c.total_ratio},
+                   {"max_grain_deviation_over_weight", c.max_grain_deviation}, {"max_grain_deviation_relative", c.per_grain}, {"slice_load_deviation", c.slice_load},
+                   {"reynolds", c.reynolds}, {"mach", c.mach}, {"lbm_steps", c.steps}, {"converged", c.converged},
+                   {"error_estimate", finite(c.error_estimate)}});
+    return a;
+  };
+  j["linearity_checks"] = checks(R.linearity);
+  // flow.regime: what ran and why; with "inertial", the solves at physical gradients
+  j["regime"] = {{"asked", R.regime.asked}, {"ran", R.regime.ran}, {"why", R.regime.why},
+                 {"reynolds_estimate", R.regime.reynolds_estimate}, {"predicted_linear_error", R.regime.predicted_error},
+                 {"threshold", coupling::kInertialThreshold},
+                 {"law", {{"coefficient", coupling::linear_error_law().coefficient},
+                          {"exponent", coupling::linear_error_law().exponent}}}};
+  if (R.regime.ran == "inertial") {
+    j["regime"]["solves"] = checks(R.inertial);
+    j["regime"]["tau"] = R.inertial_tau;
+    j["regime"]["interpolation_error_over_weight"] = finite(R.inertial_interpolation_error);
+    for (auto& c : j["regime"]["solves"]) c["fraction_of_classical"] = c["i"].get<double>() / R.i_c_analytic_geometric;
+  }
   const auto& ref = R.reference;
   j["reference_flow"] = {{"gradient_pa_per_m", ref.gradient}, {"pressure_drop", ref.pressure_drop},
                          {"total_force", {ref.total[0], ref.total[1], ref.total[2]}},

@@ -7,6 +7,13 @@
 
 namespace qs {
 
+double Units::tau_for_mach(double u_m_s, double dx_m, double nu_m2_s, double mach) {
+  if (!(u_m_s > 0) || !(dx_m > 0) || !(nu_m2_s > 0) || !(mach > 0))
+    throw InputError(fmt::format("tau for Mach {:g} at u = {:g} m/s, dx = {:g} m, nu = {:g} m^2/s: each must be > 0", mach,
+                                 u_m_s, dx_m, nu_m2_s));
+  return 0.5 + 3 * mach * nu_m2_s / (std::sqrt(3.0) * u_m_s * dx_m);
+}
+
 Units Units::from_dx_tau(double dx_m, double tau, double nu_m2_s, double rho_kg_m3) {
   if (!(dx_m > 0.0) || !std::isfinite(dx_m))
     throw InputError(fmt::format("lattice spacing dx = {} m: must be > 0", dx_m));

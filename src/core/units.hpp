@@ -9,6 +9,9 @@ class Units {
   // dx in m, tau dimensionless (> 0.5), nu in m^2/s, rho in kg/m^3. dt follows from
   // nu = c_s^2 (tau - 1/2) dx^2 / dt with c_s^2 = 1/3.
   static Units from_dx_tau(double dx_m, double tau, double nu_m2_s, double rho_kg_m3);
+  // The tau at which a flow of peak speed u (m/s) on spacing dx runs at lattice Mach number
+  // `mach` = sqrt(3) u_lu: u_lu = u dt / dx = u nu_lu dx / nu, so nu_lu = mach nu / (sqrt(3) u dx).
+  static double tau_for_mach(double u_m_s, double dx_m, double nu_m2_s, double mach);
 
   double dx() const { return dx_; }    // m
   double dt() const { return dt_; }    // s

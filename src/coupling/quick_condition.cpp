@@ -86,6 +86,9 @@ constexpr long long kWindowSamples = 200;
 // Grains whose expected force is below this share of their submerged weight times i are left out
 // of the per-grain linearity deviation: a relative deviation of a force near zero says nothing.
 constexpr double kLinearityFloor = 1e-3;
+// The inertial solves' tau stays above this: TRT's stability at high lattice Reynolds numbers
+// falls off as tau -> 1/2 (and the viscous relaxation in the pores slows as 1 / (tau - 1/2)).
+constexpr double kMinInertialTau = 0.51;
 
 void add_stage(QuickResult& r, const std::string& name, const Stopwatch& sw) {
   r.stages.push_back({name, sw.seconds(), peak_memory_mib()});
@@ -232,6 +235,14 @@ struct GrainSet {
   std::vector<double> d, submerged_weight;
   std::vector<Vec3> weight;  // the body force of each grain at i = 0
   double d_min = 1e300, d_max = 0, d_sum = 0, weight_total = 0;
+  double d_sauter() const {  // sum d^3 / sum d^2
+    double d2 = 0, d3 = 0;
+    for (double x : d) {
+      d2 += x * x;
+      d3 += x * x * x;
+    }
+    return d3 / d2;
+  }
 };
 
 GrainSet grain_set(const dem::Grains& g, const QuickSpec& sp) {
@@ -283,7 +294,8 @@ void report_sample(const SampleGeometry& G, SampleTop top, std::size_t grains, l
 
 // Stage 2: the lattice, a slab [0, n_slab dx) holding every grain (dL <= n_slab dx) between fluid
 // layers and Zou-He faces, and the fixed bed on it.
-FixedBed make_bed(const QuickSpec& sp, const std::vector<geometry::Sphere>& spheres, const BedLattice& lat) {
+// tau: the collision's (0: the scene's lattice.tau).
+FixedBed make_bed(const QuickSpec& sp, const std::vector<geometry::Sphere>& spheres, const BedLattice& lat, double tau = 0) {
   FixedBedSpec fb;
   fb.spheres = spheres;
   fb.grid = lat.grid;
@@ -291,6 +303,7 @@ FixedBed make_bed(const QuickSpec& sp, const std::vector<geometry::Sphere>& sphe
   fb.slab_hi = lat.slab_hi;
   fb.schemes = sp.schemes;
   fb.params = sp.params;
+  if (tau > 0) fb.params.tau = tau;
   fb.rho = sp.fluid.density;
   fb.nu = sp.fluid.kinematic_viscosity;
   fb.steady = sp.steady;
@@ -360,12 +373,39 @@ struct Linearity {
   double total = 0, per_grain = 0;  // the worst deviations over the checks
 };
 
+// The grains' heights at rest and the slices, for the slice loads of a check.
+struct SliceGrains {
+  std::vector<double> z;
+  double sample_length = 0;
+  int slices = 1;
+};
+
+// The worst relative error of a slice's seepage load: over the slice bottoms z_s = s dL / n, the
+// z force on the grains whose centres lie above it, against the scaled reference's. Each slice's
+// zero crossing moves by about this fraction; the bottom's load is the whole bed's, G V by the
+// momentum balance whatever the flow, so it does not move.
+double slice_load_deviation(const FixedBedSolution& s, const FixedBedSolution& ref, double scale, const SliceGrains& sg) {
+  double worst = 0;
+  for (int b = 1; b < sg.slices; ++b) {
+    const double z = sg.sample_length * b / sg.slices;
+    double got = 0, expect = 0;
+    for (std::size_t k = 0; k < sg.z.size(); ++k)
+      if (sg.z[k] >= z) {
+        got += s.force[k][2];
+        expect += scale * ref.force[k][2];
+      }
+    if (expect > 0) worst = std::max(worst, std::abs(got - expect) / expect);
+  }
+  return worst;
+}
+
 LinearityCheck linearity_at(double i, const FixedBedSolution& s, const FixedBedSolution& ref, double i_ref,
-                            const GrainSet& gs, double nu, double& per_grain, Progress& pr) {
+                            const GrainSet& gs, const SliceGrains& sg, double nu, Progress& pr) {
   const std::size_t N = gs.d.size();
   LinearityCheck c;
   c.i = i;
   c.steps = s.steps;
+  c.converged = s.converged;
   c.error_estimate = s.error_estimate;
   const double scale = i / i_ref;
   c.total_ratio = s.total[2] / (scale * ref.total[2]);
@@ -381,48 +421,108 @@ LinearityCheck linearity_at(double i, const FixedBedSolution& s, const FixedBedS
           scale * ref.force[worst][2], gs.submerged_weight[worst]);
   c.reynolds = s.superficial_velocity * gs.d_sum / double(N) / nu;
   // per grain: relative to the grain's own expected force (force over weight at gradient i)
-  per_grain = 0;
   for (std::size_t k = 0; k < N; ++k) {
     const double expect = scale * ref.force[k][2];
     if (std::abs(expect) > kLinearityFloor * gs.submerged_weight[k] * i)
-      per_grain = std::max(per_grain, std::abs(s.force[k][2] - expect) / std::abs(expect));
+      c.per_grain = std::max(c.per_grain, std::abs(s.force[k][2] - expect) / std::abs(expect));
   }
-  pr.line("    total ratio {:.6f}, max per-grain deviation {:.2e} W', Re = {:.3g}", c.total_ratio, c.max_grain_deviation,
-          c.reynolds);
+  c.mach = s.u_max_lu * std::sqrt(3.0);
+  c.slice_load = slice_load_deviation(s, ref, scale, sg);
+  pr.line("    total ratio {:.6f}, max per-grain deviation {:.2e} W', slice loads {:.2e}, Re = {:.3g}, Ma = {:.3g}",
+          c.total_ratio, c.max_grain_deviation, c.slice_load, c.reynolds, c.mach);
   return c;
 }
 
 Linearity check_linearity(FixedBed& bed, const QuickSpec& sp, const FixedBedSolution& ref, double i_ref,
-                          const Drive& drive, const GrainSet& gs, Progress& pr) {
+                          const Drive& drive, const GrainSet& gs, const SliceGrains& sg, Progress& pr) {
   Linearity L;
   for (double factor : sp.gradient.linearity) {
     const double i = factor * i_ref;
     pr.line("  lbm linearity check at i = {:.4g} ({:g} x reference)", i, factor);
     const auto s = bed.solve(drive.gradient(i), pr, {}, fmt::format("lbm_linearity_{:g}x", factor));
-    double per_grain = 0;
-    L.checks.push_back(linearity_at(i, s, ref, i_ref, gs, sp.fluid.kinematic_viscosity, per_grain, pr));
+    L.checks.push_back(linearity_at(i, s, ref, i_ref, gs, sg, sp.fluid.kinematic_viscosity, pr));
     L.total = std::max(L.total, std::abs(L.checks.back().total_ratio - 1));
-    L.per_grain = std::max(L.per_grain, per_grain);
+    L.per_grain = std::max(L.per_grain, L.checks.back().per_grain);
   }
   return L;
+}
+
+// Stage 3c (flow.regime = "inertial"): solves at physical gradients, fractions of the classical
+// i_c, on a bed whose tau puts the peak lattice Mach number of the largest at flow.inertial_mach
+// (the reference's peak velocity scaled to it: inertia only lowers it). The ramp interpolates each
+// grain's departure from the scaled reference between them (InertialForces).
+struct Inertial {
+  std::vector<LinearityCheck> checks;
+  InertialForces forces;
+  double tau = 0;
+  double interpolation_error = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Each interior solve predicted from the others: the worst |F_k - predicted| / W'_k.
+double interpolation_error(const std::vector<double>& i, const std::vector<std::vector<Vec3>>& F, const FixedBedSolution& ref,
+                           double i_ref, const GrainSet& gs) {
+  double worst = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t left = 0; left + 1 < i.size(); ++left) {
+    InertialForces without(ref.force, i_ref);
+    for (std::size_t m = 0; m < i.size(); ++m)
+      if (m != left) without.add(i[m], F[m]);
+    const auto pred = without.at(i[left]);
+    double e = 0;
+    for (std::size_t k = 0; k < pred.size(); ++k) e = std::max(e, (pred[k] - F[left][k]).norm() / gs.submerged_weight[k]);
+    worst = std::isnan(worst) ? e : std::max(worst, e);
+  }
+  return worst;
+}
+
+Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>& spheres, const BedLattice& lat,
+                        const FixedBed& ref_bed, const FixedBedSolution& ref, double i_ref, double i_c, const Drive& drive,
+                        const GrainSet& gs, const SliceGrains& sg, Progress& pr) {
+  Inertial I;
+  I.forces = InertialForces(ref.force, i_ref);
+  const double i_top = sp.regime.gradients.back() * i_c;
+  const double u_peak = ref_bed.units().velocity_to_si(ref.u_max_lu) * i_top / i_ref;
+  I.tau = std::min(sp.params.tau, Units::tau_for_mach(u_peak, lat.grid.dx, sp.fluid.kinematic_viscosity, sp.regime.mach));
+  if (I.tau < kMinInertialTau) {
+    Progress::warn("the inertial solves need tau = {:.4f} for a peak Mach number of {:g} at i = {:.3g}; run at tau = {:g} "
+                   "(Mach {:.2g}): raise lattice.nodes_per_d_min or lower flow.inertial_gradients",
+                   I.tau, sp.regime.mach, i_top, kMinInertialTau, sp.regime.mach * (kMinInertialTau - 0.5) / (I.tau - 0.5));
+    I.tau = kMinInertialTau;
+  }
+  FixedBed bed = make_bed(sp, spheres, lat, I.tau);
+  std::vector<double> gradients;
+  std::vector<std::vector<Vec3>> forces;
+  for (double f : sp.regime.gradients) {
+    const double i = f * i_c;
+    pr.line("  lbm inertial solve at i = {:.4g} ({:g} x the classical i_c), tau = {:.4g}", i, f, I.tau);
+    const auto sol = bed.solve(drive.gradient(i), pr, {}, fmt::format("lbm_inertial_{:g}", f));
+    if (!sol.converged)
+      Progress::warn("the inertial solve at i = {:.4g} did not converge in {} steps; raise flow.max_steps", i, sol.steps);
+    I.checks.push_back(linearity_at(i, sol, ref, i_ref, gs, sg, sp.fluid.kinematic_viscosity, pr));
+    I.forces.add(i, sol.force);
+    gradients.push_back(i);
+    forces.push_back(sol.force);
+  }
+  I.interpolation_error = interpolation_error(gradients, forces, ref, i_ref, gs);
+  return I;
 }
 
 // Stage 4: one gradient of the ramp on a DEM state: relax; static if no more than bulk_fraction of
 // the grains moved beyond the threshold, else the stresses averaged over a window.
 class Ramp {
  public:
-  Ramp(const QuickSpec& sp, FixedBed& bed, const FixedBedSolution& ref, double i_ref, const Drive& drive,
-       const GrainSet& gs, double sample_length, Progress& pr)
-      : sp_(sp), bed_(bed), ref_(ref), i_ref_(i_ref), drive_(drive), gs_(gs), dL_(sample_length),
+  Ramp(const QuickSpec& sp, FixedBed& bed, const FixedBedSolution& ref, double i_ref, const InertialForces& inertial,
+       const Drive& drive, const GrainSet& gs, double sample_length, Progress& pr)
+      : sp_(sp), bed_(bed), ref_(ref), i_ref_(i_ref), inertial_(inertial), drive_(drive), gs_(gs), dL_(sample_length),
         pr_(pr), threshold_(sp.onset.motion_threshold * gs.d_min) {}
 
   RampPoint evaluate(dem::Simulation& s, double i) const {
     RampPoint p;
     p.i = i;
-    // The seepage forces at gradient i: the reference's scaled by i/i_ref, or a solve at i.
-    const bool solve = sp_.gradient.recompute_forces && i > 0;
-    std::vector<Vec3> seepage = solve ? solved_seepage(i) : ref_.force;
-    const double scale = solve ? 1.0 : i / i_ref_;
+    // The seepage forces at gradient i: the reference's scaled by i/i_ref, interpolated between the
+    // inertial solves, or a solve at i.
+    const bool solve = sp_.gradient.recompute_forces && i > 0, interpolate = !solve && !inertial_.empty();
+    std::vector<Vec3> seepage = solve ? solved_seepage(i) : interpolate ? inertial_.at(i) : ref_.force;
+    const double scale = solve || interpolate ? 1.0 : i / i_ref_;
     std::vector<Vec3> f(seepage.size());  // the grains' whole non-contact force, as the DEM sums it
     for (std::size_t k = 0; k < f.size(); ++k) {
       f[k] = gs_.weight[k] + scale * seepage[k];
@@ -490,6 +590,7 @@ class Ramp {
   FixedBed& bed_;
   const FixedBedSolution& ref_;
   double i_ref_;
+  const InertialForces& inertial_;
   const Drive& drive_;
   const GrainSet& gs_;
   double dL_;
@@ -619,6 +720,12 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   R.submerged_weight_sample = (sp.rho_s - sp.fluid.density) * sp.gravity.g * G.solid_volume_sample;
   add_stage(R, "dem_rest", sw);
   report_sample(G, sp.sample_top, N, rest.steps, pr);
+  // the regime, chosen before any solve from the Reynolds number Kozeny-Carman predicts at the
+  // sample's classical i_c
+  const double i_c_sample = (sp.rho_s - sp.fluid.density) * (1 - G.porosity_geometric) / sp.fluid.density;
+  R.regime = choose_regime(sp.regime.regime, kozeny_reynolds(G.porosity_geometric, gs.d_sauter(), gs.d_sum / double(N), i_c_sample,
+                                                             sp.gravity.g, sp.fluid.kinematic_viscosity));
+  pr.line("  flow regime: {} ({})", R.regime.ran, R.regime.why);
 
   // ---- 2. the lattice. The drive (a body force over the slab, which holds every grain) is set so
   // that the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
@@ -638,15 +745,26 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   if (sp.keep_fields) R.reference_fields = bed.fields();
   add_stage(R, "lbm_reference", sw);
   sw = Stopwatch();
-  Linearity lin = check_linearity(bed, sp, R.reference, R.i_ref, drive, gs, pr);
+  SliceGrains sg{{}, R.sample_length, sp.slices.count};
+  for (const auto& x : R.positions) sg.z.push_back(x[2]);
+  Linearity lin = check_linearity(bed, sp, R.reference, R.i_ref, drive, gs, sg, pr);
   R.linearity = std::move(lin.checks);
   R.linearity_deviation_total = lin.total;
   R.linearity_deviation_per_grain = lin.per_grain;
   add_stage(R, "lbm_linearity", sw);
+  Inertial inertial;
+  if (R.regime.ran == "inertial") {
+    sw = Stopwatch();
+    inertial = solve_inertial(sp, spheres, lat, bed, R.reference, R.i_ref, i_c_sample, drive, gs, sg, pr);
+    R.inertial = inertial.checks;
+    R.inertial_tau = inertial.tau;
+    R.inertial_interpolation_error = inertial.interpolation_error;
+    add_stage(R, "lbm_inertial", sw);
+  }
 
   // ---- 4. the ramp
   sw = Stopwatch();
-  const Ramp ramp(sp, bed, R.reference, R.i_ref, drive, gs, R.sample_length, pr);
+  const Ramp ramp(sp, bed, R.reference, R.i_ref, inertial.forces, drive, gs, R.sample_length, pr);
   RampSweep sweep = sweep_ramp(ramp, sim, sp, gs.d_min, pr);
   R.i_first_grain_motion = sweep.i_first_grain_motion;
   add_stage(R, "dem_ramp", sw);

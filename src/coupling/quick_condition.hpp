@@ -14,6 +14,7 @@
 #include "core/progress.hpp"
 #include "core/types.hpp"
 #include "coupling/fixed_bed.hpp"
+#include "coupling/inertia.hpp"
 #include "dem/simulation.hpp"
 #include "geometry/surface.hpp"
 #include "lbm/solver.hpp"
@@ -61,6 +62,7 @@ struct QuickSpec {
   scene::GravitySpec gravity;
   scene::SlicesSpec slices;
   scene::GradientSpec gradient;
+  scene::RegimeSpec regime;
   scene::OnsetSpec onset;
   // ... and those it reads in dem's and lbm's types (app/run_quick.cpp: quick_spec): no defaults here
   dem::Grains grains;  // at rest on the floor (deposited, or read from a file)
@@ -119,7 +121,13 @@ struct LinearityCheck {
   double max_grain_deviation = 0;  // max |F_z,k(i) - (i/i_ref) F_z,k(i_ref)| / W'_k over grains
   double reynolds = 0;
   long steps = 0;
+  bool converged = false;        // the solve met its stop rule
   double error_estimate = 0;     // the solve's extrapolated distance to its steady state
+  double per_grain = 0;          // max |F_z,k(i) - expected| / |expected| over grains with a force above the floor
+  double mach = 0;               // peak lattice Mach number of the solve
+  // the worst relative error of a slice's seepage load (the force on the grains above its
+  // bottom) against the scaled reference: each slice's zero crossing moves by about this
+  double slice_load = 0;
 };
 
 // Terzaghi's balance is local: a layer goes quick when the hydraulic gradient across it reaches
@@ -179,6 +187,13 @@ struct QuickResult {
   double reynolds_at_analytic = 0;  // Re = U d_mean / nu at the classical i_c, scaled from the reference
   std::vector<LinearityCheck> linearity;
   double linearity_deviation_total = 0, linearity_deviation_per_grain = 0;
+  // flow.regime (coupling/inertia.hpp): the choice, and with "inertial" the solves at physical
+  // gradients that the ramp interpolates between, their tau, and the interpolation's error: the
+  // worst |F_k - interpolated| / W'_k at each interior solve, predicted from the others
+  RegimeChoice regime;
+  std::vector<LinearityCheck> inertial;
+  double inertial_tau = 0;
+  double inertial_interpolation_error = std::numeric_limits<double>::quiet_NaN();
   // ramp
   std::vector<RampPoint> ramp;
   double sigma_bottom_0 = 0;  // Pa, bottom slice at i = 0 (normalization)

@@ -103,7 +103,8 @@ count = 3
          "",
          {{"", {"grains.count", "grains.d_min", "grains.d_max", "grains.seed"}, {"grains.file=\"spheres.csv\""}}}},
         {"grains.placement", false, "\"grid\"", {{"\"cloud\"", {}, {"grains.placement=\"cloud\""}}}},
-        {"lattice.accuracy", true, "", {{"", {}, {"lattice.accuracy=\"balanced\""}}}}},
+        {"lattice.accuracy", true, "", {{"", {}, {"lattice.accuracy=\"balanced\""}}}},
+        {"flow.regime", false, "\"auto\"", {{"\"stokes\"", {}, {"flow.regime=\"stokes\""}}}}},
        true},
   };
   return s;

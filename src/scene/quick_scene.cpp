@@ -70,6 +70,22 @@ void read_flow_solve(const Reader& r, const SchemeNames& names, QuickScene& s) {
                                    "extrapolation of the state, lbm/extrapolation.hpp; 0: off)", kExtrapolationDefault}));
   s.buffer_nodes = int(r.integer("flow.buffer_nodes", s.buffer_nodes, Range::closed(2, 1000),
                                     {"fluid layers between the sample and the pressure faces, below and above"}));
+  auto& g = s.regime;
+  g.regime = r.choice("flow.regime", {"auto", "stokes", "inertial"}, g.regime,
+                      {"stokes: one solve at a small gradient, scaled (exact in creeping flow); inertial: solves at "
+                       "flow.inertial_gradients as well, each grain's force interpolated between them; auto: inertial "
+                       "where the Reynolds number at the classical i_c makes the linear model's error exceed its threshold"});
+  if (g.regime != "stokes") {
+    g.gradients = r.numbers("flow.inertial_gradients", g.gradients, "x classical i_c", Range::positive(),
+                            {"gradients of the inertial solves, as fractions of the classical critical gradient (increasing)"});
+    for (std::size_t k = 1; k < g.gradients.size(); ++k)
+      if (!(g.gradients[k] > g.gradients[k - 1])) r.fail("flow.inertial_gradients", "must increase");
+    g.mach = r.number("flow.inertial_mach", g.mach, "", Range{0.0, 0.3, true, false},
+                      {"peak lattice Mach number the inertial solves are set up for (their tau follows from it)"});
+  } else {
+    for (const char* key : {"flow.inertial_gradients", "flow.inertial_mach"})
+      if (r.has(key)) r.fail(key, "is used only with flow.regime = \"inertial\" or \"auto\" (this scene's is \"stokes\")");
+  }
 }
 
 void read_onset(const Reader& r, QuickScene& s) {

@@ -32,6 +32,14 @@ struct OnsetSpec {
   int bisection_steps = 4;             // onset.bisection_steps: of the first moving step of the ramp
 };
 
+// [flow] regime: how the seepage forces follow the gradient (coupling/inertia.hpp)
+struct RegimeSpec {
+  std::string regime = "auto";  // flow.regime: "auto" | "stokes" | "inertial"
+  // flow.inertial_gradients: the gradients of the inertial solves, fractions of the classical i_c
+  std::vector<double> gradients{0.25, 0.5, 1.0, 1.5};
+  double mach = 0.1;  // flow.inertial_mach: the peak lattice Mach number the inertial solves' tau is chosen for
+};
+
 // [flow]'s solve: flow.max_steps, flow.tolerance (the extrapolated distance to the steady state,
 // relative), flow.check_every, flow.extrapolation (coupling::quick_steady_options applies them)
 inline constexpr RunSpec kQuickFlow{100000, 1e-4, 0, 3};
@@ -56,6 +64,7 @@ struct QuickScene {
   GradientSpec gradient;
   RunSpec flow = kQuickFlow;
   int buffer_nodes = 3;           // flow.buffer_nodes
+  RegimeSpec regime;
   OnsetSpec onset;
   OutputSpec output;              // [output]
 };

@@ -40,3 +40,18 @@ TEST(Units, BadInputIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Units, TauForMachGivesThatMachNumber) {
+  // the tau it picks, used to build the units, runs u at lattice Mach number sqrt(3) u_lu = mach
+  for (double mach : {0.02, 0.1, 0.3}) {
+    const double tau = qs::Units::tau_for_mach(4e-3, 5e-5, 1e-6, mach);
+    const auto u = qs::Units::from_dx_tau(5e-5, tau, 1e-6, 1000.0);
+    EXPECT_NEAR(std::sqrt(3.0) * u.velocity_to_lu(4e-3), mach, 1e-12 * mach) << mach;
+  }
+  EXPECT_THROW(qs::Units::tau_for_mach(0, 5e-5, 1e-6, 0.1), qs::InputError);
+  EXPECT_THROW(qs::Units::tau_for_mach(4e-3, 5e-5, 1e-6, 0), qs::InputError);
+}
+
+}  // namespace
