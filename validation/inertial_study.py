@@ -121,7 +121,18 @@ def main():
         jn = run(a.bin, f"{name} null", runs / name / "null", scene,
                  {**sets, "gradient.reference": 2 * js["reference_gradient"]}, a.reuse)
         reg = ji["regime"]
+        with open(runs / name / "inertial" / "spheres.csv", newline="") as f:
+            d = [float(r["d"]) for r in csv.DictReader(f)]
+        sauter_over_mean = (sum(x ** 3 for x in d) / sum(x * x for x in d)) / (sum(d) / len(d))
+        n_bulk = ji["bulk_band"]["porosity"]
         for s in reg["solves"]:
+            # The drag at the solve's flux over the creeping flow's: the flux over the scaled
+            # reference's is Re over the reference's Re scaled (reynolds_at_analytic_gradient is the
+            # reference's at the classical i_c of the lattice porosity), and the force is G V
+            # either way, so F(Re) / F0 = 1 / that ratio; Beetstra's and Ergun's on the Sauter
+            # diameter at the bulk band's porosity.
+            flux = s["reynolds"] / (ji["reynolds_at_analytic_gradient"] * s["i"] / ji["critical_gradient_analytic"])
+            re_sauter = s["reynolds"] * sauter_over_mean
             solves.append({"scene": name, "nodes_per_d_min": ji["lattice"]["nodes_per_d_min"], "tau": reg["tau"],
                            "fraction": s["fraction_of_classical"], "i": s["i"], "reynolds": s["reynolds"],
                            # what auto knows before any solve: Kozeny-Carman's Re at this gradient
@@ -130,6 +141,9 @@ def main():
                            "max_grain_deviation_over_weight": s["max_grain_deviation_over_weight"],
                            "slice_load_deviation": s["slice_load_deviation"], "lbm_steps": s["lbm_steps"],
                            "error_estimate": s["error_estimate"],
+                           "reynolds_sauter": re_sauter, "drag_ratio": 1 / flux,
+                           "beetstra_drag_ratio": metrics.beetstra_drag_ratio(n_bulk, re_sauter),
+                           "ergun_drag_ratio": metrics.ergun_drag_ratio(n_bulk, re_sauter),
                            # met its stop rule (older result files: the estimate within flow.tolerance)
                            "converged": int(s.get("converged", s["error_estimate"] is not None and s["error_estimate"]
                                                     <= ji["reference_flow"]["steady_estimate"]["tolerance"]))})
@@ -155,6 +169,12 @@ def main():
         print(f"| {r['scene']} | {r['fraction']:.2f} | {r['reynolds_kozeny']:.3g} | {r['reynolds']:.3g} | {r['mach']:.3f} | "
               f"{r['max_grain_deviation_over_weight']:.2e} | {r['slice_load_deviation']:.2e} | "
               f"{r['total_ratio'] - 1:+.1e} | {r['lbm_steps']} |")
+    print("\nThe drag at the solve's flux over the creeping flow's, against the correlations (Re on the Sauter diameter):")
+    print("| scene | i/i_c | Re (Sauter) | F/F0 - 1 | Beetstra 2007 | Ergun 1952 | converged |")
+    print("|---|---|---|---|---|---|---|")
+    for r in solves:
+        print(f"| {r['scene']} | {r['fraction']:.2f} | {r['reynolds_sauter']:.3g} | {100 * (r['drag_ratio'] - 1):+.2f} % | "
+              f"{100 * (r['beetstra_drag_ratio'] - 1):+.2f} % | {100 * (r['ergun_drag_ratio'] - 1):+.2f} % | {r['converged']} |")
     print("\n| scene | Re at i_c | detector | stokes | inertial | difference | null difference |")
     print("|---|---|---|---|---|---|---|")
     for r in ic:

@@ -127,6 +127,22 @@ def carman_kozeny(n, d):
     return n ** 3 * d * d / (180.0 * (1.0 - n) ** 2)
 
 
+def beetstra_drag_ratio(n, re):
+    """F(phi, Re) / F(phi, 0) of Beetstra, van der Hoef & Kuipers 2007 (AIChE J 53:489, eq. 16;
+    literature.md section 3: F0 the van der Hoef 2005 Stokes limit, Re = rho d U_s / mu)."""
+    phi = 1.0 - n
+    F0 = 10 * phi / (1 - phi) ** 2 + (1 - phi) ** 2 * (1 + 1.5 * math.sqrt(phi))
+    dF = (0.413 * re / (24 * (1 - phi) ** 2) * (1 / (1 - phi) + 3 * phi * (1 - phi) + 8.4 * re ** -0.343)
+          / (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2)))
+    return (F0 + dF) / F0
+
+
+def ergun_drag_ratio(n, re):
+    """Ergun 1952: the whole pressure gradient over its viscous term, 1 + 1.75 Re / (150 (1 - n))
+    (literature.md section 3; Re = rho d U_s / mu)."""
+    return 1 + 1.75 * re / (150 * (1 - n))
+
+
 def van_der_hoef(n, d):
     """van der Hoef et al. 2005 Stokes limit, F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)),
     F = (1 - phi) K, k = d^2 / (18 phi K) (literature.md section 3)."""

@@ -694,6 +694,28 @@ void detect(QuickResult& R, RampSweep sweep, const Ramp& ramp, const QuickSpec& 
 
 }  // namespace
 
+// measure_sample's figures in the result.
+void keep_sample(QuickResult& R, const SampleGeometry& G, const QuickSpec& sp) {
+  R.area = G.area;
+  R.grain_top = G.grain_top;
+  R.surface = G.surface;
+  R.bulk_porosity = G.bulk_porosity;
+  R.sample_length = G.sample_length;
+  R.solid_above_sample = G.solid_above_sample;
+  R.porosity_geometric = G.porosity_geometric;
+  R.submerged_weight_sample = (sp.rho_s - sp.fluid.density) * sp.gravity.g * G.solid_volume_sample;
+}
+
+// The regime (flow.regime), chosen before any solve from the Reynolds number Kozeny-Carman
+// predicts at the sample's classical i_c.
+RegimeChoice sample_regime(const QuickSpec& sp, const SampleGeometry& G, const GrainSet& gs, double i_c, Progress& pr) {
+  const double re = kozeny_reynolds(G.porosity_geometric, gs.d_sauter(), gs.d_sum / double(gs.d.size()), i_c, sp.gravity.g,
+                                    sp.fluid.kinematic_viscosity);
+  RegimeChoice c = choose_regime(sp.regime.regime, re);
+  pr.line("  flow regime: {} ({})", c.ran, c.why);
+  return c;
+}
+
 QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   QuickResult R;
   const GrainSet gs = grain_set(sp.grains, sp);
@@ -710,22 +732,11 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
   std::vector<geometry::Sphere> spheres;
   for (std::size_t k = 0; k < N; ++k) spheres.push_back({R.positions[k], R.diameters[k] / 2});
   const SampleGeometry G = measure_sample(spheres, sp.box.lx, sp.box.ly, sp.sample_top);
-  R.area = G.area;
-  R.grain_top = G.grain_top;
-  R.surface = G.surface;
-  R.bulk_porosity = G.bulk_porosity;
-  R.sample_length = G.sample_length;
-  R.solid_above_sample = G.solid_above_sample;
-  R.porosity_geometric = G.porosity_geometric;
-  R.submerged_weight_sample = (sp.rho_s - sp.fluid.density) * sp.gravity.g * G.solid_volume_sample;
+  keep_sample(R, G, sp);
   add_stage(R, "dem_rest", sw);
   report_sample(G, sp.sample_top, N, rest.steps, pr);
-  // the regime, chosen before any solve from the Reynolds number Kozeny-Carman predicts at the
-  // sample's classical i_c
   const double i_c_sample = (sp.rho_s - sp.fluid.density) * (1 - G.porosity_geometric) / sp.fluid.density;
-  R.regime = choose_regime(sp.regime.regime, kozeny_reynolds(G.porosity_geometric, gs.d_sauter(), gs.d_sum / double(N), i_c_sample,
-                                                             sp.gravity.g, sp.fluid.kinematic_viscosity));
-  pr.line("  flow regime: {} ({})", R.regime.ran, R.regime.why);
+  R.regime = sample_regime(sp, G, gs, i_c_sample, pr);
 
   // ---- 2. the lattice. The drive (a body force over the slab, which holds every grain) is set so
   // that the drop across the slab is dp = i gamma_w dL: FixedBed's gradient is dp over the slab.
