@@ -60,7 +60,7 @@ def run(binary, name, path, scene, sets, reuse):
     out = Path(path)
     if reuse and (out / "result.json").is_file():
         j = json.loads((out / "result.json").read_text())
-        if j.get("complete", True):
+        if j.get("complete", True) and j.get("regime", {}).get("asked", "stokes") == sets.get("flow.regime", '"auto"').strip('"'):
             print(f"  {name}: reusing {out / 'result.json'}", file=sys.stderr)
             return j
     print(f"  {name}: running {scene} {sets}", file=sys.stderr, flush=True)
@@ -117,9 +117,12 @@ def main():
             sys.exit(f"--only: unknown scene '{name}' (one of: {', '.join(SCENES)})")
         scene, sets, what = SCENES[name]
         ji = run(a.bin, f"{name} inertial", runs / name / "inertial", scene, {**sets, "flow.regime": '"inertial"'}, a.reuse)
-        js = run(a.bin, f"{name} stokes", runs / name / "stokes", scene, sets, a.reuse)
+        # the linear model asked for by name: "auto" (the default) would take the inertial path
+        # for the coarser gradings
+        linear = {**sets, "flow.regime": '"stokes"'}
+        js = run(a.bin, f"{name} stokes", runs / name / "stokes", scene, linear, a.reuse)
         jn = run(a.bin, f"{name} null", runs / name / "null", scene,
-                 {**sets, "gradient.reference": 2 * js["reference_gradient"]}, a.reuse)
+                 {**linear, "gradient.reference": 2 * js["reference_gradient"]}, a.reuse)
         reg = ji["regime"]
         with open(runs / name / "inertial" / "spheres.csv", newline="") as f:
             d = [float(r["d"]) for r in csv.DictReader(f)]

@@ -8,8 +8,8 @@ namespace qs::coupling {
 
 // The fit of validation/inertial_study.py over its converged solves (the header of
 // validation/inertial_small30/solves.csv; that case fails when these differ from a refit of it).
-constexpr double kInertialCoefficient = 0.002246886483;
-constexpr double kInertialExponent = 0.8042454671;
+constexpr double kInertialCoefficient = 0.002351519606;
+constexpr double kInertialExponent = 0.8292153487;
 
 double kozeny_reynolds(double porosity, double d_sauter, double d_mean, double i, double g, double nu) {
   const double n = porosity;
