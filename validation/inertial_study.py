@@ -124,9 +124,8 @@ def main():
         jn = run(a.bin, f"{name} null", runs / name / "null", scene,
                  {**linear, "gradient.reference": 2 * js["reference_gradient"]}, a.reuse)
         reg = ji["regime"]
-        with open(runs / name / "inertial" / "spheres.csv", newline="") as f:
-            d = [float(r["d"]) for r in csv.DictReader(f)]
-        sauter_over_mean = (sum(x ** 3 for x in d) / sum(x * x for x in d)) / (sum(d) / len(d))
+        spheres = metrics._spheres(runs / name / "inertial" / "spheres.csv")
+        sauter_over_mean = metrics.sauter_diameter(spheres) / (sum(g["d"] for g in spheres) / len(spheres))
         n_bulk = ji["bulk_band"]["porosity"]
         for s in reg["solves"]:
             # The drag at the solve's flux over the creeping flow's: the flux over the scaled

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "lbm/estimates.hpp"
+
 namespace qs::coupling {
 
 // The fit of validation/inertial_study.py over its converged solves (the header of
@@ -12,8 +14,7 @@ constexpr double kInertialCoefficient = 0.002351519606;
 constexpr double kInertialExponent = 0.8292153487;
 
 double kozeny_reynolds(double porosity, double d_sauter, double d_mean, double i, double g, double nu) {
-  const double n = porosity;
-  const double k = d_sauter * d_sauter * n * n * n / (180 * (1 - n) * (1 - n));
+  const double k = lbm::kozeny_carman_permeability(d_sauter, porosity);  // any length unit: here m
   const double U = k * i * g / nu;  // rho_w g i / mu with mu = rho_w nu
   return U * d_mean / nu;
 }
