@@ -18,8 +18,13 @@ Cases:
                         (its slices cross zero up to 7 % apart)
   critical_gradient_lattice  the same intersections against the finest setting's: the lattice's
                         own error on i_c, free of the sample's physics
+  critical_gradient_regime  flow.regime on a column where it matters (small-30's column of
+                        0.6-1.2 mm grains, Re 6 at i_c; validation/inertial_study.py's medium30_n8):
+                        the intersection of the linear model and of the inertial path against the
+                        inertial path's, and what each costs (wall time and LBM steps, the inertial
+                        solves included)
 
-  /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30]
+  /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30,regime]
 
 Rows of cases not swept in this call are kept from the existing tradeoff.csv. sc runs are capped
 at 20 000 steps x max(1, 0.5/(tau - 1/2)) (steady tolerance 1e-7), small-30 flows at 60 000 (1e-6): runs converge well
@@ -40,7 +45,7 @@ import qsrun
 ROOT = Path(__file__).resolve().parents[1]
 ZH = qsrun.zick_homsy()  # Zick & Homsy 1982, Table 2: K by solid fraction
 COLS = ["case", "setting", "collision", "tau", "precision", "nodes_per_diameter", "error", "wall_time_s",
-        "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value"]
+        "memory_mib", "mlups", "solid_boundary", "converged", "reference", "value", "lbm_steps"]
 
 
 def run(binary, scene, sets, out, tol_key, steps_key, max_steps, tol):
@@ -179,12 +184,47 @@ def sweep_small30(a, out):
     return rows
 
 
+# The column of validation/inertial_study.py's medium30_n8 (the same sets).
+REGIME_SCENE = "scenes/quick/small-30.toml"
+REGIME_SETS = {"grains.d_min": 0.6e-3, "grains.d_max": 1.2e-3, "box.lx": 1.8e-3, "box.ly": 1.8e-3,
+               "lattice.nodes_per_d_min": 8, "flow.max_steps": 200000}
+
+
+def sweep_regime(a, out):
+    """flow.regime's trade: the same column on the linear model and on the inertial path (the
+    reference, error 0 by construction); error = intersection / the inertial path's - 1."""
+    runs = {}
+    for regime in ("inertial", "stokes"):
+        r = qsrun.run(a.bin, ROOT / REGIME_SCENE, out / "tradeoff_run",
+                      {**REGIME_SETS, "flow.regime": f'"{regime}"'})
+        if not r.ok:
+            raise SystemExit(f"tradeoff: {r.error('flow.regime ' + regime)}")
+        runs[regime] = r.result()
+        print(f"[regime] {regime}: i_c {runs[regime]['critical_gradient']:.4f}, {runs[regime]['wall_time_s']:.1f} s",
+              file=sys.stderr)
+    ref = runs["inertial"]["critical_gradient"]
+    rows = []
+    for regime, j in runs.items():
+        lat = j["lattice"]
+        solves = j["linearity_checks"] + j["regime"].get("solves", [])
+        steps = j["reference_flow"]["lbm_steps"] + sum(x["lbm_steps"] for x in solves)
+        rows.append({"case": "critical_gradient_regime", "setting": f"regime {regime}/N{lat['nodes_per_d_min']:g}",
+                     "collision": lat["collision"], "tau": lat["tau"], "precision": lat["precision"],
+                     "nodes_per_diameter": lat["nodes_per_d_min"], "solid_boundary": lat["solid_boundary"],
+                     "error": j["critical_gradient"] / ref - 1, "wall_time_s": j["wall_time_s"],
+                     "memory_mib": max(s["peak_memory_mib"] for s in j["stages"]), "mlups": "",
+                     "converged": j["converged"] and all(x["converged"] for x in solves),
+                     "reference": regime == "inertial", "value": j["critical_gradient"], "lbm_steps": steps})
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=str(ROOT / "build/bin/quicksand"))
     ap.add_argument("--full", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
-    ap.add_argument("--cases", default="sc,small30", help="case groups to sweep: sc, small30 (comma-separated)")
+    ap.add_argument("--cases", default="sc,small30,regime",
+                    help="case groups to sweep: sc, small30, regime (comma-separated)")
     ap.add_argument("--summarize", action="store_true", help="only summarize an existing tradeoff.csv")
     ap.add_argument("--small30-reference", metavar="RESULT_JSON",
                     help="result.json of an earlier run of the small-30 reference setting, instead of running it")
@@ -194,15 +234,17 @@ def main(argv=None):
         summarize(list(csv.DictReader(open(out / "tradeoff.csv"))))
         return 0
     want = [c.strip() for c in a.cases.split(",") if c.strip()]
-    unknown = set(want) - {"sc", "small30"}
+    unknown = set(want) - {"sc", "small30", "regime"}
     if unknown:
-        ap.error(f"unknown case group(s) {sorted(unknown)}: choose from sc, small30")
+        ap.error(f"unknown case group(s) {sorted(unknown)}: choose from sc, small30, regime")
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     if "sc" in want:
         rows += sweep_sc(a, out)
     if "small30" in want:
         rows += sweep_small30(a, out)
+    if "regime" in want:
+        rows += sweep_regime(a, out)
     swept = {r["case"] for r in rows}
     old = out / "tradeoff.csv"
     if old.exists():  # keep the rows of the cases this call did not sweep
