@@ -84,8 +84,10 @@ def plot(rows, fit, threshold, out):
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     for name in sorted({r["scene"] for r in rows}):
         sub = [r for r in rows if r["scene"] == name]
-        ax[0].loglog([r["reynolds_kozeny"] for r in sub], [r["slice_load_deviation"] for r in sub], "o-", label=name)
-        ax[1].loglog([r["reynolds"] for r in sub], [r["max_grain_deviation_over_weight"] for r in sub], "o-", label=name)
+        for a_, x, y in ((ax[0], "reynolds_kozeny", "slice_load_deviation"), (ax[1], "reynolds", "max_grain_deviation_over_weight")):
+            line, = a_.loglog([r[x] for r in sub], [r[y] for r in sub], "-", label=name)
+            for r in sub:  # open markers: solves that did not converge (not in the fit)
+                a_.loglog([r[x]], [r[y]], "o", color=line.get_color(), mfc=line.get_color() if r["converged"] else "none")
     c, p, _ = fit
     re = [10 ** (k / 10) for k in range(-10, 21)]
     ax[0].loglog(re, [c * x ** p for x in re], "k--", label=f"fit {c:.3g} Re^{p:.2f}")
