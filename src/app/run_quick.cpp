@@ -61,9 +61,13 @@ bool plan_or_dry_run(const scene::QuickScene& sc, const std::vector<io::SphereRo
   const double nu = (sc.lattice.tau - 0.5) / 3, k = lbm::kozeny_carman_permeability(ds, n);
   print_dry_run(sc.name, plan, limit, lbm::estimate_steady_steps(lat.slab_hi - lat.slab_lo, k / (3 * nu * n), sc.flow.tolerance),
                 trial_sweep_rate(sc.lattice),
-                {fmt::format("the reference solve; then {} warm-started linearity solves, and the DEM: {}, a ramp of {} "
+                {fmt::format("the reference solve; then {} warm-started linearity solves{}, and the DEM: {}, a ramp of {} "
                              "gradients (not estimated)",
-                             sc.gradient.linearity.size(), rows.empty() ? fmt::format("deposition of {} grains", d.size())
+                             sc.gradient.linearity.size(),
+                             sc.regime.regime == "stokes" ? ""
+                             : fmt::format(", {} {} inertial solves on a second lattice of the same size", sc.regime.regime == "auto"
+                                               ? "where flow.regime = \"auto\" takes the inertial path (decided after the deposition),"
+                                               : "and", sc.regime.gradients.size()), rows.empty() ? fmt::format("deposition of {} grains", d.size())
                                                                : fmt::format("{} grains from {}", rows.size(), sc.grains_file->string()),
                              sc.gradient.steps)});
   return true;
@@ -125,7 +129,7 @@ StartingGrains starting_grains(const scene::QuickScene& sc, const scene::Reader&
 
 // The pipeline's spec: the scene's sections it reads as they are, the others in dem's and lbm's
 // types (the hooks and the grains are the caller's).
-coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
+coupling::QuickSpec quick_spec(const scene::QuickScene& sc, double opt_max_memory_gib) {
   coupling::QuickSpec q;
   q.fluid = sc.fluid;
   q.gravity = sc.gravity;
@@ -147,6 +151,7 @@ coupling::QuickSpec quick_spec(const scene::QuickScene& sc) {
   q.schemes = {sc.lattice.collision, sc.lattice.solid_boundary, sc.lattice.pressure_boundary, sc.lattice.precision};
   q.params = {sc.lattice.tau, sc.lattice.magic, sc.lattice.bulk_tau};
   q.steady = coupling::quick_steady_options(sc.flow);
+  q.memory_limit_bytes = memory_limit_bytes(opt_max_memory_gib);
   q.keep_fields = sc.output.fields;
   q.keep_ramp_grains = sc.output.ramp_series;
   return q;
@@ -409,7 +414,7 @@ RunOutput run_quick(const scene::Reader& reader, const RunOptions& opt) {
   const std::vector<coupling::Stage> pre{{"deposition", ck.deposition_wall_s, peak_memory_mib()}};
 
   // ---- the pipeline
-  coupling::QuickSpec q = quick_spec(sc);
+  coupling::QuickSpec q = quick_spec(sc, opt.max_memory_gib);
   q.grains = std::move(start.grains);
   warn_if_underresolved(sc.name, sc.nodes_per_d_min, sc.lattice.solid_boundary, "lattice.nodes_per_d_min");
   if (sc.grains.density <= sc.fluid.density)

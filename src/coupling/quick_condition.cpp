@@ -488,6 +488,12 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
                    I.tau, sp.regime.mach, i_top, kMinInertialTau, sp.regime.mach * (kMinInertialTau - 0.5) / (I.tau - 0.5));
     I.tau = kMinInertialTau;
   }
+  const double need = 2.0 * double(ref_bed.memory_bytes());
+  if (sp.memory_limit_bytes > 0 && need > sp.memory_limit_bytes)
+    throw InputError(fmt::format("the inertial path needs a second lattice beside the reference's, {:.2f} GiB in all, more than "
+                                 "the {:.2f} GiB this run may use: set flow.regime = \"stokes\", lower lattice.nodes_per_d_min, "
+                                 "or raise --max-memory",
+                                 need / 1073741824.0, sp.memory_limit_bytes / 1073741824.0));
   FixedBed bed = make_bed(sp, spheres, lat, I.tau);
   std::vector<double> gradients;
   std::vector<std::vector<Vec3>> forces;

@@ -82,6 +82,9 @@ struct QuickSpec {
   // density change the drive can build) equals this, times (nu_lu / nu_lu(tau = 1))^2 below
   // tau = 1: the lattice Reynolds and Mach numbers of tau = 1, not above
   double reference_density_variation = 2e-3;
+  // The memory the run may use (bytes, 0: no limit): the inertial path's second lattice is
+  // refused before it is allocated where the two would not fit.
+  double memory_limit_bytes = 0;
   // What app/ asks to be kept for its ParaView files: the reference solve's lattice fields
   // (QuickResult::reference_fields) and, per ramp gradient, the grains (RampPoint::grains).
   bool keep_fields = false;
