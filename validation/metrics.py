@@ -6,6 +6,7 @@ reference). Adding one = a function here plus its name in a case.toml.
 import csv
 import hashlib
 import math
+import tomllib
 from pathlib import Path
 
 import qsrun  # the harness's shared constants
@@ -665,7 +666,8 @@ def inertial_checks(result, run_dir, args):
     checks = [_chk("regime that ran (1: inertial)", 1.0 if reg["ran"] == "inertial" else 0.0, 1.0, 0.5,
                    "the case asks flow.regime = \"inertial\"", relative=False)]
     solves = reg.get("solves", [])
-    want = len(args.get("gradients", [0.25, 0.5, 1.0, 1.5]))
+    # the gradients asked for, as the run resolved them (its scene.resolved.toml: defaults included)
+    want = len(tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())["flow"]["inertial_gradients"])
     checks.append(_chk("inertial solves", float(len(solves)), float(want), 0.5, "one per flow.inertial_gradients (a count)",
                        relative=False))
     checks.append(_chk("inertial solves that met their stop rule", float(sum(bool(s["converged"]) for s in solves)),

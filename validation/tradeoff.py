@@ -40,6 +40,7 @@ import json
 import sys
 from pathlib import Path
 
+import inertial_study  # its scenes (this folder is on sys.path)
 import qsrun
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -184,10 +185,8 @@ def sweep_small30(a, out):
     return rows
 
 
-# The column of validation/inertial_study.py's medium30_n8 (the same sets).
-REGIME_SCENE = "scenes/quick/small-30.toml"
-REGIME_SETS = {"grains.d_min": 0.6e-3, "grains.d_max": 1.2e-3, "box.lx": 1.8e-3, "box.ly": 1.8e-3,
-               "lattice.nodes_per_d_min": 8, "flow.max_steps": 200000}
+# The column of validation/inertial_study.py's medium30_n8.
+REGIME_SCENE, REGIME_SETS, _ = inertial_study.SCENES["medium30_n8"]
 
 
 def sweep_regime(a, out):
