@@ -697,3 +697,32 @@ def inertial_checks(result, run_dir, args):
     notes = [f"interpolation error (each interior solve from the others): {reg.get('interpolation_error_over_weight')} W'",
              f"tau of the inertial solves {reg.get('tau')}; Re estimate at i_c {reg['reynolds_estimate']:.3g}"]
     return _gate(run_dir, "inertial_checks", checks, notes)
+
+
+# --- the simple cubic array at finite Reynolds number vs OpenFOAM (reference_cases/openfoam/sc_array_inertial)
+
+def sc_drive_number(result, run_dir):
+    """The dimensionless drive of a periodic sphere-array cell, f = G L^3 / (rho nu^2) with G the
+    mean pressure gradient (drive.pressure_drop over the cell edge L): the number that fixes the
+    Reynolds number of the cell's steady flow, and the body force of the OpenFOAM case (rho = nu = L = 1)."""
+    scene = tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())
+    L = float(result["geometry"]["cell_nodes"]) * float(result["units"]["dx"])
+    rho, nu = float(scene["fluid"]["density"]), float(scene["fluid"]["kinematic_viscosity"])
+    return float(result["pressure_drop"]) * L * L / (rho * nu * nu)
+
+
+def openfoam_sc_inertial_increase(result, run_dir, args):
+    """OpenFOAM's K(f) / K(f = 1) - 1 on its finer mesh, for the drive f this run had (matched to
+    1e-6: a case whose pressure drop is no stored drive fails naming the drives there). The solid
+    fraction must be the stored one too."""
+    d = _path(args.get("dir", "reference_cases/openfoam/sc_array_inertial"))
+    ref = json.loads(_verified(d / "summary.json").read_text())
+    f = sc_drive_number(result, run_dir)
+    c = float(result["geometry"]["solid_fraction"])
+    hit = [e for e in ref["drives"] if math.isclose(e["body_force"], f, rel_tol=1e-6) and math.isclose(e["solid_fraction"], c, rel_tol=1e-9)]
+    if len(hit) != 1 or "increase" not in hit[0]:
+        raise RuntimeError(f"no stored OpenFOAM drive f = {f:.6g} at c = {c:g} (stored: "
+                           f"{', '.join('%g' % e['body_force'] for e in ref['drives'])})")
+    e = hit[0]
+    return e["increase"], (f"OpenFOAM simpleFoam 48^3, c = {c:g}, f = {f:g} (Re {e['reynolds']:.2f}): "
+                           f"K(f)/K(1) - 1 (reference_cases/openfoam/sc_array_inertial)")

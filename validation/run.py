@@ -257,6 +257,22 @@ def check_provenance(case, path):
     return ""
 
 
+def baseline_metric(case, solver, mode, overrides, timeout, run_dir):
+    """[metric] relative_to_run = {overrides}: the metric of a second run of the same scene with
+    those overrides on top (the case's value is then metric / baseline - 1, e.g. the inertial
+    increase of a drag over the creeping-flow drag on the same lattice). (value, wall time)."""
+    o = dict(overrides)
+    o.update(case.cfg["metric"]["relative_to_run"])
+    rc, err, wall = solver.run(case.scene(), run_dir, o, timeout)
+    if rc != 0:
+        raise RuntimeError(f"baseline run exit status {rc}: {err.strip().splitlines()[-1] if err.strip() else ''}")
+    r2 = json.loads((run_dir / "result.json").read_text())
+    if r2.get("converged") is False:
+        raise RuntimeError("baseline run did not converge")
+    v, _ = evaluate_metric(case, r2, run_dir, mode)
+    return v, wall
+
+
 def error_of(case, value, reference):
     kind = case.cfg.get("error", "relative")
     if kind == "absolute":
@@ -289,7 +305,12 @@ def one_run(case, solver, mode, overrides, out_dir, timeout):
         return res
     try:
         value, _ = evaluate_metric(case, result, out_dir, mode)
+        w_base = 0.0
+        if "relative_to_run" in case.cfg.get("metric", {}):
+            base, w_base = baseline_metric(case, solver, mode, overrides, timeout, out_dir / "baseline_run")
+            value = value / base - 1
         ref, src, w2 = reference_value(case, result, out_dir, solver, mode, overrides, timeout, out_dir / "reference_run")
+        w2 += w_base
     except KeyError as e:
         res["note"] = f"missing key {e} in result.json or reference"
         return res

@@ -121,8 +121,10 @@ void apply_drive(lbm::FlowSolver& solver, const scene::FlowScene& sc, const Flow
   }
 }
 
-lbm::SteadyReport solve_steady(lbm::FlowSolver& solver, const scene::FlowScene& sc, Progress& progress) {
+lbm::SteadyReport solve_steady(lbm::FlowSolver& solver, const scene::FlowScene& sc, lbm::Face fz, Progress& progress) {
   lbm::SteadyOptions so;
+  // a closed (all periodic or walled) domain keeps its mass only where the solid scheme does
+  so.hold_mass = fz != lbm::Face::pressure && !lbm::scheme_info("solid_boundary", sc.lattice.solid_boundary).conserves_mass;
   so.max_steps = sc.run.max_steps;
   so.tolerance = sc.run.tolerance;
   so.check_every = sc.run.check_every;
@@ -171,6 +173,9 @@ void add_common(io::Json& j, const scene::FlowScene& sc, const FlowLattice& L, c
   j["steady_estimate"] = {{"total_force", finite(s.rep.total_force_error)}, {"object_force", finite(s.rep.object_force_error)},
                           {"velocity", finite(s.rep.velocity_error)}, {"decay_per_window", finite(s.rep.decay_rate)},
                           {"window", s.rep.window}, {"extrapolations", s.rep.extrapolations}};
+  // What a leaking solid scheme lost per step in a closed domain and got back (SteadyOptions::
+  // hold_mass); null where the mass is held by the scheme or by the pressure faces.
+  j["mass_leak_per_step"] = s.rep.mass_leak_per_step != 0 ? io::Json(s.rep.mass_leak_per_step) : io::Json(nullptr);
   j["mach"] = s.solver.health().u_max / std::sqrt(1.0 / 3.0);
   j["reynolds"] = std::abs(units.velocity_to_si(U_lu)) * L.char_length / sc.fluid.kinematic_viscosity;
   j["pressure_drop_lu"] = d.dp;
@@ -242,7 +247,7 @@ RunOutput run_flow(const scene::Reader& reader, const RunOptions& opt) {
   const DriveLu d = drive_lu(sc, L, traits, units);
   apply_drive(*solver, sc, L, traits, topo, units, d);
   sw = Stopwatch();
-  const auto rep = solve_steady(*solver, sc, progress);
+  const auto rep = solve_steady(*solver, sc, L.fz, progress);
   const double t_solve = sw.seconds();
   stages.add("lbm", t_solve);
   if (!rep.converged)

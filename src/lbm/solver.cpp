@@ -199,6 +199,14 @@ class Solver final : public FlowSolver {
     for (Real& g : a_) g *= s;  // g is already f - w rho0 (the padding stays 0)
   }
 
+  void add_density(double drho) override {
+    for (int q = 0; q < Q; ++q) {
+      const Real dq = Real(w[q] * drho);
+      Real* a = a_.data() + std::size_t(q) * S_;
+      for (std::size_t n = 0; n < N_; ++n) a[n] += dq;  // the padding past N_ stays 0
+    }
+  }
+
   Moments moments() const override {
     double m = 0, jx = 0, jy = 0, jz = 0, vx = 0, vy = 0, vz = 0;
 #pragma omp parallel for schedule(static) reduction(+ : m, jx, jy, jz, vx, vy, vz) if (N_ > kParallelMin)

@@ -68,6 +68,9 @@ class FlowSolver {
   // f <- w rho0 + s (f - w rho0): the steady Stokes state of a drive s times larger, to first
   // order in u (a warm start when only the drive's magnitude changes).
   virtual void scale_deviation(double s) = 0;
+  // f <- f + w drho at every fluid node: the density moved by drho, the momentum untouched (how a
+  // closed domain puts back the mass a leaking solid scheme lost; SteadyOptions::hold_mass).
+  virtual void add_density(double drho) = 0;
   virtual Moments moments() const = 0;
   // Per fluid node: rho and u (3 per node), force-corrected.
   virtual void fields(std::vector<double>& rho, std::vector<double>& u) const = 0;

@@ -332,6 +332,13 @@ void report_jump(SteadyReport& r, const SteadyReport& last_window, const SteadyE
   r.velocity_error = ex.last_jump()[2] * kJumpSafety / kSafety;
   r.error_estimate = std::max({r.total_force_error, r.object_force_error, r.velocity_error});
 }
+
+// SteadyOptions::hold_mass: the mean density back to rho0 = 1; returns what it had lost.
+double restore_mass(FlowSolver& s) {
+  const double lost = 1.0 - s.moments().mass / double(s.topology().size());
+  s.add_density(lost);
+  return lost;
+}
 }  // namespace
 
 SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyProgress& progress, const SteadyHooks& hooks) {
@@ -356,6 +363,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   }
   const long entry_steps = s.steps_done();
   const auto checkpoint = [&] { return make_checkpoint(s, done, mon, ex, settled); };
+  double leak = 0;      // SteadyReport::mass_leak_per_step
   double sweep_s = 0;  // in step() only: the kernel's rate apart from the monitor and the extrapolation
   while (done < o.max_steps) {
     const long n = std::min(window, o.max_steps - done);
@@ -365,6 +373,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
     done += n;
     const Health h = s.health();
     refuse_divergence(s, h);
+    if (o.hold_mass) leak = restore_mass(s) / double(n);
     bool met = mon.update(s.moments().velocity_sum, s.object_forces({}));
     const SteadyReport seen = mon.report();  // this window's, before an extrapolation restarts the monitor
     last_window = seen;
@@ -397,6 +406,7 @@ SteadyReport run_to_steady(FlowSolver& s, const SteadyOptions& o, const SteadyPr
   r.steps = s.steps_done();
   r.steps_run = s.steps_done() - entry_steps;
   r.sweep_seconds = sweep_s;
+  r.mass_leak_per_step = leak;
   r.settled_decay = settled;
   r.resumed_at = hooks.resume ? hooks.resume->solver_steps : 0;
   return r;

@@ -66,6 +66,11 @@ struct SteadyOptions {
   // to the steady state from its first window, with r = max(known_decay, the ratios seen) instead
   // of waiting three windows for its own ratios to agree.
   double known_decay = std::numeric_limits<double>::quiet_NaN();
+  // A closed domain (no pressure face) whose solid scheme leaks mass (SchemeInfo::conserves_mass
+  // false): its density drifts at a constant rate and it has no steady state. After every window
+  // the mean density is put back to rho0 = 1 (FlowSolver::add_density: no momentum change), so
+  // the window-end states the monitor compares all hold the same mass.
+  bool hold_mass = false;
 };
 
 struct SteadyReport {
@@ -95,6 +100,8 @@ struct SteadyReport {
   double total_force_error = std::numeric_limits<double>::infinity();
   double object_force_error = std::numeric_limits<double>::infinity();
   double velocity_error = std::numeric_limits<double>::infinity();
+  // hold_mass: the mean density the last window lost and got back, per step (0 when off).
+  double mass_leak_per_step = 0;
 };
 
 // The bookkeeping of run_to_steady, apart so that a caller stepping the solver itself (the

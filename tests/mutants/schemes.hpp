@@ -102,6 +102,55 @@ struct TrtForceFactor {
   }
 };
 
+// TRT whose equilibrium carries 90 % of its quadratic (momentum-flux) part: the convective term
+// 10 % weak. Creeping flow is unchanged (u^2 terms ~1e-4 of the linear ones there); only a
+// finite-Reynolds gate can see it (a copy of collision::Trt::collide with feq_weak).
+template <class Real>
+QS_LBM_KERNEL Real feq_weak(int q, Real drho, const Real u[3], Real usq) {
+  using namespace d3q19;
+  const Real cu = Real(c[q][0]) * u[0] + Real(c[q][1]) * u[1] + Real(c[q][2]) * u[2];
+  const Real rho = Real(1) + drho;
+  return Real(w[q]) * (drho + rho * (Real(3) * cu + Real(0.9) * (Real(4.5) * cu * cu - Real(1.5) * usq)));
+}
+struct TrtWeakInertia {
+  static constexpr SchemeInfo info{"collision", "mut_trt_weak_inertia", "TRT, equilibrium's u^2 part x 0.9",
+                                   "mutant of trt (tests/mutants)", "2",
+                                   "planted defect: the convective term 10 % weak", 2, false, false, true, 1.0};
+  double omega_p, omega_m;
+  explicit TrtWeakInertia(const CollisionParams& p)
+      : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}
+  template <class Real, bool kForce>
+  QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
+    using namespace d3q19;
+    const Real op = Real(omega_p), om = Real(omega_m);
+    const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    {
+      f[0] += op * (feq_weak<Real>(0, drho, u, usq) - f[0]);
+      if constexpr (kForce) {
+        Real odd, even;
+        guo_parts<Real>(0, u, F, odd, even);
+        f[0] += (Real(1) - Real(0.5) * op) * even;
+      }
+    }
+    QS_LBM_UNROLL
+    for (int q = 1; q < Q; q += 2) {
+      const int r = q + 1;
+      const Real eq_q = feq_weak<Real>(q, drho, u, usq), eq_r = feq_weak<Real>(r, drho, u, usq);
+      const Real fp = Real(0.5) * (f[q] + f[r]), fm = Real(0.5) * (f[q] - f[r]);
+      const Real ep = Real(0.5) * (eq_q + eq_r), em = Real(0.5) * (eq_q - eq_r);
+      Real dp = op * (ep - fp), dm = om * (em - fm);
+      if constexpr (kForce) {
+        Real odd, even;
+        guo_parts<Real>(q, u, F, odd, even);
+        dp += (Real(1) - Real(0.5) * op) * even;
+        dm += (Real(1) - Real(0.5) * om) * odd;
+      }
+      f[q] += dp + dm;
+      f[r] += dp - dm;
+    }
+  }
+};
+
 // BGK with the Guo forcing prefactor (1 - 1/(2 tau)) left out.
 struct BgkForceFactor : collision::Bgk {
   static constexpr SchemeInfo info{"collision", "mut_bgk_force", "BGK, Guo term without (1 - 1/(2 tau))",
@@ -147,7 +196,7 @@ struct ZouHeTransverseSign {
 
 namespace qs::lbm {
 struct ExtraSchemes : NoExtraSchemes {
-  using collisions = TypeList<mutants::TrtMagicOff, mutants::TrtForceFactor, mutants::BgkForceFactor>;
+  using collisions = TypeList<mutants::TrtMagicOff, mutants::TrtForceFactor, mutants::TrtWeakInertia, mutants::BgkForceFactor>;
   using solid_boundaries = TypeList<mutants::BouzidiOneMinusQ, mutants::BouzidiQPlusTenth, mutants::BouzidiNearNode>;
   using pressure_boundaries = TypeList<mutants::ZouHeTransverseSign>;
 };

@@ -53,3 +53,55 @@ TEST(Conservation, BodyForceBalancesMomentumExchange) {
   // Steady to 1e-12; the balance is exact in the scheme, so 1e-9 relative is a loose round-off bound.
   EXPECT_NEAR(f[0].force[2] / drive, 1.0, 1e-9);
 }
+
+// Interpolated bounce-back (Bouzidi) does not conserve mass at a curved wall: in a closed domain
+// the density drifts at a constant rate and there is no steady state. SteadyOptions::hold_mass
+// puts the mean density back after every window; the state then converges, the mean density is
+// 1 to round-off, and the force on the sphere still balances the body force on the fluid.
+TEST(Conservation, LeakingSchemeHoldsItsMassInAClosedDomain) {
+  const int n = 14;
+  const double c = 7.0, r = 4.3;
+  DomainSpec d;
+  d.nx = d.ny = d.nz = n;
+  d.solid.assign(std::size_t(n) * n * n, -1);
+  const auto inside = [&](double x, double y, double z) { return (x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c) < r * r; };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        if (inside(i + 0.5, j + 0.5, k + 0.5)) d.solid[i + std::size_t(n) * (j + std::size_t(n) * k)] = 0;
+  d.n_objects = 1;
+  // the root of |x + t dir - c| = r in (0, 1], x the fluid node's centre (outside), x + dir inside
+  d.wall_distance = [&](int i, int j, int k, const int dir[3], int) {
+    const double x[3] = {i + 0.5 - c, j + 0.5 - c, k + 0.5 - c};
+    const double a = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
+    const double b = 2 * (x[0] * dir[0] + x[1] * dir[1] + x[2] * dir[2]);
+    const double cc = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] - r * r;
+    return (-b - std::sqrt(b * b - 4 * a * cc)) / (2 * a);
+  };
+  Topology t(d);
+  const double G = 2e-5;
+  const auto solve = [&](bool hold) {
+    auto s = make_solver(t, {"trt", "bouzidi", "zou_he", "double"}, {});
+    s->set_body_force({0, 0, G});
+    SteadyOptions o;
+    o.tolerance = 1e-10;
+    o.max_steps = 30000;
+    o.hold_mass = hold;
+    const auto rep = run_to_steady(*s, o);
+    return std::make_tuple(rep, s->moments().mass / double(t.size()), s->object_forces({})[0].force[2]);
+  };
+  const auto [plain, rho_plain, f_plain] = solve(false);
+  const auto [held, rho_held, f_held] = solve(true);
+  std::printf("  plain: %ld steps, converged %d, mean rho - 1 = %.2e;  held: %ld steps, leak %.2e per step, F/(G V_f) - 1 = %.1e\n",
+              plain.steps, int(plain.converged), rho_plain - 1, held.steps, held.mass_leak_per_step,
+              f_held / (G * double(t.size())) - 1);
+  // the leak is real (far above round-off) and keeps the plain run from a steady state
+  EXPECT_FALSE(plain.converged);
+  EXPECT_GT(std::abs(rho_plain - 1), 1e-6);
+  EXPECT_GT(held.mass_leak_per_step, 0.0);
+  ASSERT_TRUE(held.converged) << held.steps << " steps, residual " << held.residual;
+  EXPECT_NEAR(rho_held, 1.0, 1e-13);
+  // steady to a residual of 1e-10, so ~10 times that still to come (lbm/steady.hpp, window rule)
+  EXPECT_NEAR(f_held / (G * double(t.size())), 1.0, 1e-9);
+  (void)f_plain;
+}
