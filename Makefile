@@ -8,7 +8,7 @@ SCHEMES ?= default
 # Extra configure options, e.g. CMAKE_ARGS=-DQS_NATIVE=OFF BUILD=build-portable (a portable build).
 CMAKE_ARGS ?=
 
-.PHONY: all deps build test test-sanitize try-scheme nightly fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height inertial-study clean
+.PHONY: all deps build test test-sanitize try-scheme nightly fuzz run paper validate validate-quick references bench report measured tradeoff ensemble column-height inertial-study sc-inertial-study clean
 
 all: build
 
@@ -113,6 +113,11 @@ column-height: build
 # Add --store to refit the law that flow.regime = "auto" uses (validation/inertial_small30).
 inertial-study: build
 	$(PY) validation/inertial_study.py --bin $(BIN)
+
+# The simple cubic array at Re 1-10 against OpenFOAM: the error constants of the sc_inertial_*
+# cases (~4 min; issue 19).
+sc-inertial-study: build
+	$(PY) validation/sc_inertial_study.py --bin $(BIN)
 
 # What a lab puts in cron: the full validation (history appended, mutation table), the report page
 # whose first screen says what moved since the last run, and exit 1 when the latest run failed a
