@@ -18,7 +18,12 @@ validation/inertial_small30/solves.csv with its sha256 (provenance.json), which 
 case inertial_small30 and coupling::predicted_linear_error's constants come from.
 
   /usr/bin/python3 validation/inertial_study.py [--bin build/bin/quicksand] [--only NAME,...]
-      [--reuse] [--store] [--out validation/out]
+      [--reuse] [--store] [--out validation/out] [--seeds 1-5]
+
+--seeds: the ensemble instead: per scene and grains.seed, the inertial and the stokes run on that
+seed's packing; writes inertial_study_ensemble.csv and prints, per scene and detector, the mean,
+standard deviation and standard error of the inertial path's difference over the packings (the
+uncertainty of the difference that one packing's null run cannot give).
 
 Long: the coarse scene's inertial solves run at tau 0.51 and take about 15 minutes on 2 cores, the
 others 1-3 minutes each; a progress line per run.
@@ -103,6 +108,51 @@ def plot(rows, fit, threshold, out):
     return out
 
 
+def seed_list(text):
+    """'1-5' or '1,3,7' -> [1, 2, 3, 4, 5] / [1, 3, 7]."""
+    if "-" in text:
+        lo, hi = (int(v) for v in text.split("-"))
+        return list(range(lo, hi + 1))
+    return [int(v) for v in text.split(",")]
+
+
+def ensemble(a, out):
+    """--seeds: the difference inertial - stokes of every detector over packings."""
+    rows = []
+    for name in a.only.split(","):
+        scene, sets, what = SCENES[name]
+        for seed in seed_list(a.seeds):
+            base = {**sets, "grains.seed": seed}
+            d = out / "inertial_study_runs" / f"{name}_seed{seed}"
+            ji = run(a.bin, f"{name} seed {seed} inertial", d / "inertial", scene, {**base, "flow.regime": '"inertial"'}, a.reuse)
+            js = run(a.bin, f"{name} seed {seed} stokes", d / "stokes", scene, {**base, "flow.regime": '"stokes"'}, a.reuse)
+            row = {"scene": name, "seed": seed, "reynolds_at_ic": ji["reynolds_at_analytic_gradient"],
+                   "classical": ji["critical_gradient_analytic_geometric"],
+                   "all_converged": int(all(s.get("converged", True) for s in ji["regime"]["solves"]))}
+            for det, get in DETECTORS:
+                row[f"{det}_stokes"], row[f"{det}_inertial"] = get(js), get(ji)
+                row[f"{det}_difference"] = get(ji) / get(js) - 1
+            rows.append(row)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "inertial_study_ensemble.csv"
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {path}")
+    print("\n| scene | packings | Re at i_c (mean) | detector | mean difference | sd | standard error | range |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name in a.only.split(","):
+        rs = [r for r in rows if r["scene"] == name]
+        re_mean = sum(r["reynolds_at_ic"] for r in rs) / len(rs)
+        for det, _ in DETECTORS:
+            v = [100 * r[f"{det}_difference"] for r in rs if math.isfinite(r[f"{det}_difference"])]
+            m = sum(v) / len(v)
+            sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else math.nan
+            print(f"| {name} | {len(v)} | {re_mean:.3g} | {det} | {m:+.3f} % | {sd:.3f} % | {sd / math.sqrt(len(v)):.3f} % | "
+                  f"{min(v):+.3f} .. {max(v):+.3f} % |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--bin", default=str(ROOT / "build/bin/quicksand"))
@@ -110,8 +160,14 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="take a run's result.json from --out where there is one")
     ap.add_argument("--store", action="store_true", help="write validation/inertial_small30/solves.csv and its sha256")
     ap.add_argument("--out", default=str(ROOT / "validation/out"))
+    ap.add_argument("--seeds", help="the ensemble over these grains.seed values ('1-5' or '1,3,7') instead of the study")
     a = ap.parse_args()
     out = Path(a.out)
+    for name in a.only.split(","):
+        if name not in SCENES:
+            sys.exit(f"--only: unknown scene '{name}' (one of: {', '.join(SCENES)})")
+    if a.seeds:
+        return ensemble(a, out)
     runs = out / "inertial_study_runs"
     solves, ic = [], []
     for name in a.only.split(","):

@@ -726,3 +726,35 @@ def openfoam_sc_inertial_increase(result, run_dir, args):
     e = hit[0]
     return e["increase"], (f"OpenFOAM simpleFoam 48^3, c = {c:g}, f = {f:g} (Re {e['reynolds']:.2f}): "
                            f"K(f)/K(1) - 1 (reference_cases/openfoam/sc_array_inertial)")
+
+
+# --- the 24-grain packing at finite Reynolds number vs OpenFOAM (reference_cases/openfoam/packing_forces_inertial)
+
+def flow_resistance(result, run_dir, args):
+    """The pressure drop over the superficial velocity (Pa s/m): with [metric] relative_to_run at a
+    creeping drive, its increase is the packing's drag increase at this Re (the Forchheimer term)."""
+    return float(result["pressure_drop"]) / float(result["superficial_velocity"])
+
+
+def packing_drive_number(result, run_dir, d_min):
+    """dp d_min^2 / (rho nu^2): the number that fixes the Reynolds number of a packing's flow at a
+    given geometry (the OpenFOAM case's, in its kinematic units)."""
+    scene = tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())
+    rho, nu = float(scene["fluid"]["density"]), float(scene["fluid"]["kinematic_viscosity"])
+    return float(result["pressure_drop"]) * d_min ** 2 / (rho * nu * nu)
+
+
+def openfoam_packing_inertial_increase(result, run_dir, args):
+    """OpenFOAM's drag increase of the 24-grain packing on its finer mesh for this run's drive
+    (matched to 1e-6 by packing_drive_number, on the reference's d_min: the scene's grains are the
+    reference's spheres.csv, which the case openfoam_packing_forces checks)."""
+    d = _path(args.get("dir", "reference_cases/openfoam/packing_forces_inertial"))
+    ref = json.loads(_verified(d / "summary.json").read_text())
+    pi = packing_drive_number(result, run_dir, float(ref["d_min"]))
+    hit = [e for e in ref["drives"] if math.isclose(e["drive_number"], pi, rel_tol=1e-6)]
+    if len(hit) != 1:
+        raise RuntimeError(f"no stored OpenFOAM drive dp d_min^2/(rho nu^2) = {pi:.6g} (stored: "
+                           f"{', '.join('%.6g' % e['drive_number'] for e in ref['drives'])})")
+    e = hit[0]
+    return e["drag_increase"], (f"OpenFOAM simpleFoam, {e['cells_per_d_min']:g} cells per d_min, Re {e['reynolds_d_min']:.2f} "
+                                f"on d_min: (dp/U)/(dp_1/U_1) - 1 (reference_cases/openfoam/packing_forces_inertial)")
