@@ -295,6 +295,8 @@ void add_flow(io::Json& j, const scene::QuickScene& sc, const coupling::QuickRes
   if (R.regime.ran == "inertial") {
     j["regime"]["solves"] = checks(R.inertial);
     j["regime"]["tau"] = R.inertial_tau;
+    // the departures' baseline: the reference (a tau-free scheme) or a creeping-flow solve at this tau
+    j["regime"]["departure_baseline"] = R.inertial_own_reference ? "creeping-flow solve at the inertial tau" : "reference";
     j["regime"]["interpolation_error_over_weight"] = finite(R.inertial_interpolation_error);
     for (auto& c : j["regime"]["solves"]) c["fraction_of_classical"] = c["i"].get<double>() / R.i_c_analytic_geometric;
   }

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "dem/relax_progress.hpp"
+#include "lbm/registry.hpp"
 
 namespace qs::coupling {
 
@@ -456,6 +457,7 @@ struct Inertial {
   InertialForces forces;
   double tau = 0;
   double interpolation_error = std::numeric_limits<double>::quiet_NaN();
+  bool own_reference = false;  // the departures are from a creeping-flow solve on the inertial bed
 };
 
 // Each interior solve predicted from the others: the worst |F_k - predicted| / W'_k.
@@ -478,7 +480,6 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
                         const FixedBed& ref_bed, const FixedBedSolution& ref, double i_ref, double i_c, const Drive& drive,
                         const GrainSet& gs, const SliceGrains& sg, Progress& pr) {
   Inertial I;
-  I.forces = InertialForces(ref.force, i_ref);
   const double i_top = sp.regime.gradients.back() * i_c;
   const double u_peak = ref_bed.units().velocity_to_si(ref.u_max_lu) * i_top / i_ref;
   I.tau = std::min(sp.params.tau, Units::tau_for_mach(u_peak, lat.grid.dx, sp.fluid.kinematic_viscosity, sp.regime.mach));
@@ -495,6 +496,20 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
                                  "or raise --max-memory",
                                  need / 1073741824.0, sp.memory_limit_bytes / 1073741824.0));
   FixedBed bed = make_bed(sp, spheres, lat, I.tau);
+  // Where the steady state moves with tau (Bouzidi: its creeping-flow drag on a sphere array moves
+  // by 1.7 % from tau 1 to 0.54), the departures are taken from a creeping-flow solve on this bed,
+  // so that they hold the inertia alone and not the change of tau.
+  const bool tau_free = lbm::scheme_info("collision", sp.schemes.collision).tau_free_steady &&
+                        lbm::scheme_info("solid_boundary", sp.schemes.solid).tau_free_steady;
+  FixedBedSolution own;
+  if (!tau_free && I.tau != sp.params.tau) {
+    pr.line("  lbm inertial creeping-flow reference at i = {:.4g}, tau = {:.4g} (the steady state of {} moves with tau)", i_ref,
+            I.tau, sp.schemes.solid);
+    own = bed.solve(drive.gradient(i_ref), pr, {}, "lbm_inertial_reference");
+    I.own_reference = true;
+  }
+  const FixedBedSolution& base = I.own_reference ? own : ref;
+  I.forces = InertialForces(base.force, i_ref);
   std::vector<double> gradients;
   std::vector<std::vector<Vec3>> forces;
   for (double f : sp.regime.gradients) {
@@ -503,12 +518,12 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
     const auto sol = bed.solve(drive.gradient(i), pr, {}, fmt::format("lbm_inertial_{:g}", f));
     if (!sol.converged)
       Progress::warn("the inertial solve at i = {:.4g} did not converge in {} steps; raise flow.max_steps", i, sol.steps);
-    I.checks.push_back(linearity_at(i, sol, ref, i_ref, gs, sg, sp.fluid.kinematic_viscosity, pr));
+    I.checks.push_back(linearity_at(i, sol, base, i_ref, gs, sg, sp.fluid.kinematic_viscosity, pr));
     I.forces.add(i, sol.force);
     gradients.push_back(i);
     forces.push_back(sol.force);
   }
-  I.interpolation_error = interpolation_error(gradients, forces, ref, i_ref, gs);
+  I.interpolation_error = interpolation_error(gradients, forces, base, i_ref, gs);
   return I;
 }
 
@@ -775,6 +790,7 @@ QuickResult run_quick_condition(QuickSpec sp, Progress& pr) {
     inertial = solve_inertial(sp, spheres, lat, bed, R.reference, R.i_ref, i_c_sample, drive, gs, sg, pr);
     R.inertial = inertial.checks;
     R.inertial_tau = inertial.tau;
+    R.inertial_own_reference = inertial.own_reference;
     R.inertial_interpolation_error = inertial.interpolation_error;
     add_stage(R, "lbm_inertial", sw);
   }

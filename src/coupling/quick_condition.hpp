@@ -196,6 +196,7 @@ struct QuickResult {
   RegimeChoice regime;
   std::vector<LinearityCheck> inertial;
   double inertial_tau = 0;
+  bool inertial_own_reference = false;  // a creeping-flow solve on the inertial bed (tau not free)
   double inertial_interpolation_error = std::numeric_limits<double>::quiet_NaN();
   // ramp
   std::vector<RampPoint> ramp;
