@@ -501,6 +501,10 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
   // so that they hold the inertia alone and not the change of tau.
   const bool tau_free = lbm::scheme_info("collision", sp.schemes.collision).tau_free_steady &&
                         lbm::scheme_info("solid_boundary", sp.schemes.solid).tau_free_steady;
+  if (!lbm::scheme_info("solid_boundary", sp.schemes.solid).conserves_mass)
+    Progress::warn("the inertial path's departures with {}, whose links leak mass, hold more than inertia: several times "
+                   "halfway bounce-back's on the same packing and gradient (docs/measurement-log.md, Beyond creeping flow)",
+                   sp.schemes.solid);
   FixedBedSolution own;
   if (!tau_free && I.tau != sp.params.tau) {
     pr.line("  lbm inertial creeping-flow reference at i = {:.4g}, tau = {:.4g} (the steady state of {} moves with tau)", i_ref,
