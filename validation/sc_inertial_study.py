@@ -12,7 +12,15 @@ Prints and writes OUT/sc_inertial_study.csv, OUT/sc_inertial_study.md and a figu
   C_Ma = the slope of inc against Ma^2 at N = 16 (least squares over the three Mach numbers).
 
   /usr/bin/python3 validation/sc_inertial_study.py [--bin build/bin/quicksand] [--out validation/out/sc_inertial_study]
+      [--packing]
 About 4 minutes on 2 cores.
+
+--packing: the same for the 24-grain packing of validation/openfoam_packing_forces (halfway
+bounce-back) against reference_cases/openfoam/packing_forces_inertial, the cases
+packing_inertial_re3/re8: drops 1.6 and 5 Pa at N = 8 and 12 nodes per d_min, each with its
+creeping-flow run (0.001 Pa) on the same lattice and tau (PACKING_TAU_RULE); the drag increase
+(dp/U)/(dp0/U0) - 1; C = Roache's two-grid index (FS 3, order 1) of the N = 8 and 12 increases,
+times 12 / inc, the larger over the drops. About 15 minutes.
 """
 import argparse
 import csv
@@ -54,13 +62,61 @@ def solve(binary, out, f, n, tau):
     return r
 
 
+PACKING_SCENE = ROOT / "validation/openfoam_packing_forces/scene.toml"
+PACKING_DROPS = {1.6: 3.0, 5.0: 9.0}  # Pa: Re on d_min it gives (measured), for the tau rule
+
+
+def packing_tau_rule(re, n, mach=0.05):
+    """Ma 0.041 measured at tau 0.55, N 8, Re 3; Ma scales as Re nu_lu / N."""
+    nu_lu = (0.55 - 0.5) / 3 * (mach / 0.041) * (n / 8) * (3.0 / re)
+    return round(min(1.0, 0.5 + 3 * nu_lu), 4)
+
+
+def packing(a, out):
+    ref = {e["drive_number"]: e for e in json.loads(
+        metrics._verified(ROOT / "reference_cases/openfoam/packing_forces_inertial/summary.json").read_text())["drives"]}
+    rows = []
+    for n in (8, 12):
+        for dp, re in PACKING_DROPS.items():
+            tau = packing_tau_rule(re, n)
+            res = []
+            for drop in (dp, 0.001):
+                sets = {"lattice.nodes_per_d_min": n, "lattice.tau": tau, "drive.pressure_drop": drop,
+                        "run.tolerance": 1e-8, "run.max_steps": 600000}
+                r = qsrun.run(a.bin, PACKING_SCENE, out / f"packing_n{n}_dp{dp}" / f"drop{drop}", sets, timeout=3600,
+                              check=True).result()
+                if not r["converged"]:
+                    raise SystemExit(f"packing N {n} dp {drop}: not converged")
+                res.append(r)
+            inc = (dp / res[0]["superficial_velocity"]) / (0.001 / res[1]["superficial_velocity"]) - 1
+            rows.append({"drop": dp, "nodes": n, "tau": tau, "reynolds": res[0]["reynolds"], "mach": res[0]["mach"], "increase": inc})
+            print(f"packing dp {dp} N {n} tau {tau} Re {res[0]['reynolds']:.3f} Ma {res[0]['mach']:.4f}: increase {inc:.5f}", flush=True)
+    c = 0.0
+    for dp in PACKING_DROPS:
+        i8, i12 = (next(r["increase"] for r in rows if r["drop"] == dp and r["nodes"] == n) for n in (8, 12))
+        gci = 3.0 * abs(i12 - i8) / (12 / 8 - 1)
+        pi = dp * json.loads((ROOT / "reference_cases/openfoam/packing_forces_inertial/summary.json").read_text())["d_min"] ** 2 / (1000 * 1e-12)
+        e = min(ref.values(), key=lambda e: abs(e["drive_number"] / pi - 1))
+        print(f"dp {dp}: GCI at N 12 {gci:.5f}, C = {gci * 12 / i12:.3f}; OpenFOAM {e['drag_increase']:.5f} +- "
+              f"{e['drag_increase_uncertainty']:.5f}, quicksand N 12 {i12:.5f} ({i12 - e['drag_increase']:+.5f})")
+        c = max(c, gci * 12 / i12)
+    print(f"C = {c:.3f}")
+    with open(out / "packing_inertial_study.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", default=str(ROOT / "build/bin/quicksand"))
     ap.add_argument("--out", default=str(ROOT / "validation/out/sc_inertial_study"))
+    ap.add_argument("--packing", action="store_true", help="the 24-grain packing instead (about 15 minutes)")
     a = ap.parse_args()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
+    if a.packing:
+        return packing(a, out)
     ref = {int(e["body_force"]): e for e in json.loads(
         metrics._verified(ROOT / "reference_cases/openfoam/sc_array_inertial/summary.json").read_text())["drives"]}
     trials = [(f, n, 0.05) for n in (12, 16, 24, 32) for f in DRIVES] + [(f, 16, m) for f in (210, 700) for m in (0.025, 0.1)]
