@@ -20,9 +20,9 @@ Cases:
                         own error on i_c, free of the sample's physics
   critical_gradient_regime  flow.regime on a column where it matters (small-30's column of
                         0.6-1.2 mm grains, Re 6 at i_c; validation/inertial_study.py's medium30_n8):
-                        the intersection of the linear model and of the inertial path against the
-                        inertial path's, and what each costs (wall time and LBM steps, the inertial
-                        solves included)
+                        the intersection of the linear model and of the inertial path at the Mach
+                        bounds 0.1 and 0.2 of its solves against the inertial path's at 0.05, and
+                        what each costs (wall time and LBM steps, the inertial solves included)
 
   /usr/bin/python3 validation/tradeoff.py [--bin build/bin/quicksand] [--full] [--cases sc,small30,regime]
 
@@ -189,31 +189,41 @@ def sweep_small30(a, out):
 REGIME_SCENE, REGIME_SETS, _ = inertial_study.SCENES["medium30_n8"]
 
 
+# (setting label, overrides): the linear model, and the inertial path at three Mach bounds of its
+# solves (flow.inertial_mach: the lower, the smaller tau and the more steps); the reference is the
+# inertial path at the lowest bound.
+REGIME_SETTINGS = (("inertial Ma 0.05", {"flow.regime": '"inertial"', "flow.inertial_mach": 0.05}),
+                   ("inertial Ma 0.1", {"flow.regime": '"inertial"', "flow.inertial_mach": 0.1}),
+                   ("inertial Ma 0.2", {"flow.regime": '"inertial"', "flow.inertial_mach": 0.2}),
+                   ("stokes", {"flow.regime": '"stokes"'}))
+
+
 def sweep_regime(a, out):
-    """flow.regime's trade: the same column on the linear model and on the inertial path (the
-    reference, error 0 by construction); error = intersection / the inertial path's - 1."""
+    """flow.regime's trade: the same column on the linear model and on the inertial path at three
+    Mach bounds (the lowest is the reference, error 0 by construction); error = intersection /
+    the reference's - 1."""
     runs = {}
-    for regime in ("inertial", "stokes"):
-        r = qsrun.run(a.bin, ROOT / REGIME_SCENE, out / "tradeoff_run",
-                      {**REGIME_SETS, "flow.regime": f'"{regime}"'})
+    for label, sets in REGIME_SETTINGS:
+        r = qsrun.run(a.bin, ROOT / REGIME_SCENE, out / "tradeoff_run", {**REGIME_SETS, **sets})
         if not r.ok:
-            raise SystemExit(f"tradeoff: {r.error('flow.regime ' + regime)}")
-        runs[regime] = r.result()
-        print(f"[regime] {regime}: i_c {runs[regime]['critical_gradient']:.4f}, {runs[regime]['wall_time_s']:.1f} s",
+            raise SystemExit(f"tradeoff: {r.error('flow.regime ' + label)}")
+        runs[label] = r.result()
+        print(f"[regime] {label}: i_c {runs[label]['critical_gradient']:.4f}, {runs[label]['wall_time_s']:.1f} s",
               file=sys.stderr)
-    ref = runs["inertial"]["critical_gradient"]
+    ref_label = REGIME_SETTINGS[0][0]
+    ref = runs[ref_label]["critical_gradient"]
     rows = []
-    for regime, j in runs.items():
+    for label, j in runs.items():
         lat = j["lattice"]
         solves = j["linearity_checks"] + j["regime"].get("solves", [])
         steps = j["reference_flow"]["lbm_steps"] + sum(x["lbm_steps"] for x in solves)
-        rows.append({"case": "critical_gradient_regime", "setting": f"regime {regime}/N{lat['nodes_per_d_min']:g}",
-                     "collision": lat["collision"], "tau": lat["tau"], "precision": lat["precision"],
+        rows.append({"case": "critical_gradient_regime", "setting": f"regime {label}/N{lat['nodes_per_d_min']:g}",
+                     "collision": lat["collision"], "tau": j["regime"].get("tau", lat["tau"]), "precision": lat["precision"],
                      "nodes_per_diameter": lat["nodes_per_d_min"], "solid_boundary": lat["solid_boundary"],
                      "error": j["critical_gradient"] / ref - 1, "wall_time_s": j["wall_time_s"],
                      "memory_mib": max(s["peak_memory_mib"] for s in j["stages"]), "mlups": "",
                      "converged": j["converged"] and all(x["converged"] for x in solves),
-                     "reference": regime == "inertial", "value": j["critical_gradient"], "lbm_steps": steps})
+                     "reference": label == ref_label, "value": j["critical_gradient"], "lbm_steps": steps})
     return rows
 
 
