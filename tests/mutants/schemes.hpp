@@ -60,51 +60,13 @@ struct TrtMagicOff : collision::Trt {
   explicit TrtMagicOff(const CollisionParams& p) : Trt(p) { omega_m = 1.0 / (1.07 * p.magic / (p.tau - 0.5) + 0.5); }
 };
 
-// TRT whose odd (momentum-carrying) forcing part relaxes with omega+ instead of omega-: the
-// wrong relaxation factor on the forcing term (a copy of collision::Trt::collide otherwise).
-struct TrtForceFactor {
-  static constexpr SchemeInfo info{"collision", "mut_trt_force", "TRT, odd Guo part x (1 - omega+/2)",
-                                   "mutant of trt (tests/mutants)", "2",
-                                   "planted defect: forcing's odd part with the even rate", 2, false, false, true, 1.0};
-  double omega_p, omega_m;
-  explicit TrtForceFactor(const CollisionParams& p)
-      : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}
-  template <class Real, bool kForce>
-  QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
-    using namespace d3q19;
-    const Real op = Real(omega_p), om = Real(omega_m);
-    const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    {
-      const Real e0 = feq_shifted<Real>(0, drho, u, usq);
-      f[0] += op * (e0 - f[0]);
-      if constexpr (kForce) {
-        Real odd, even;
-        guo_parts<Real>(0, u, F, odd, even);
-        f[0] += (Real(1) - Real(0.5) * op) * even;
-      }
-    }
-    QS_LBM_UNROLL
-    for (int q = 1; q < Q; q += 2) {
-      const int r = q + 1;
-      const Real eq_q = feq_shifted<Real>(q, drho, u, usq), eq_r = feq_shifted<Real>(r, drho, u, usq);
-      const Real fp = Real(0.5) * (f[q] + f[r]), fm = Real(0.5) * (f[q] - f[r]);
-      const Real ep = Real(0.5) * (eq_q + eq_r), em = Real(0.5) * (eq_q - eq_r);
-      Real dp = op * (ep - fp), dm = om * (em - fm);
-      if constexpr (kForce) {
-        Real odd, even;
-        guo_parts<Real>(q, u, F, odd, even);
-        dp += (Real(1) - Real(0.5) * op) * even;
-        dm += (Real(1) - Real(0.5) * op) * odd;  // the defect: op for om
-      }
-      f[q] += dp + dm;
-      f[r] += dp - dm;
-    }
-  }
-};
-
-// TRT whose equilibrium carries 90 % of its quadratic (momentum-flux) part: the convective term
-// 10 % weak. Creeping flow is unchanged (u^2 terms ~1e-4 of the linear ones there); only a
-// finite-Reynolds gate can see it (a copy of collision::Trt::collide with feq_weak).
+// A copy of collision::Trt::collide with two places a defect can be planted: the equilibrium
+// (Feq) and the relaxation factor of the forcing's odd part (kOddForceWithEvenRate).
+template <class Real>
+QS_LBM_KERNEL Real feq_exact(int q, Real drho, const Real u[3], Real usq) {
+  return feq_shifted<Real>(q, drho, u, usq);
+}
+// The equilibrium with 90 % of its quadratic (momentum-flux) part: the convective term 10 % weak.
 template <class Real>
 QS_LBM_KERNEL Real feq_weak(int q, Real drho, const Real u[3], Real usq) {
   using namespace d3q19;
@@ -112,20 +74,22 @@ QS_LBM_KERNEL Real feq_weak(int q, Real drho, const Real u[3], Real usq) {
   const Real rho = Real(1) + drho;
   return Real(w[q]) * (drho + rho * (Real(3) * cu + Real(0.9) * (Real(4.5) * cu * cu - Real(1.5) * usq)));
 }
-struct TrtWeakInertia {
-  static constexpr SchemeInfo info{"collision", "mut_trt_weak_inertia", "TRT, equilibrium's u^2 part x 0.9",
-                                   "mutant of trt (tests/mutants)", "2",
-                                   "planted defect: the convective term 10 % weak", 2, false, false, true, 1.0};
+template <bool kWeakInertia, bool kOddForceWithEvenRate>
+struct TrtCopy {
   double omega_p, omega_m;
-  explicit TrtWeakInertia(const CollisionParams& p)
-      : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}
+  explicit TrtCopy(const CollisionParams& p) : omega_p(1.0 / p.tau), omega_m(1.0 / (p.magic / (p.tau - 0.5) + 0.5)) {}
+  template <class Real>
+  QS_LBM_KERNEL static Real feq(int q, Real drho, const Real u[3], Real usq) {
+    if constexpr (kWeakInertia) return feq_weak<Real>(q, drho, u, usq);
+    else return feq_exact<Real>(q, drho, u, usq);
+  }
   template <class Real, bool kForce>
   QS_LBM_KERNEL void collide(Real* f, Real drho, const Real u[3], const Real F[3]) const {
     using namespace d3q19;
     const Real op = Real(omega_p), om = Real(omega_m);
     const Real usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     {
-      f[0] += op * (feq_weak<Real>(0, drho, u, usq) - f[0]);
+      f[0] += op * (feq<Real>(0, drho, u, usq) - f[0]);
       if constexpr (kForce) {
         Real odd, even;
         guo_parts<Real>(0, u, F, odd, even);
@@ -135,7 +99,7 @@ struct TrtWeakInertia {
     QS_LBM_UNROLL
     for (int q = 1; q < Q; q += 2) {
       const int r = q + 1;
-      const Real eq_q = feq_weak<Real>(q, drho, u, usq), eq_r = feq_weak<Real>(r, drho, u, usq);
+      const Real eq_q = feq<Real>(q, drho, u, usq), eq_r = feq<Real>(r, drho, u, usq);
       const Real fp = Real(0.5) * (f[q] + f[r]), fm = Real(0.5) * (f[q] - f[r]);
       const Real ep = Real(0.5) * (eq_q + eq_r), em = Real(0.5) * (eq_q - eq_r);
       Real dp = op * (ep - fp), dm = om * (em - fm);
@@ -143,12 +107,30 @@ struct TrtWeakInertia {
         Real odd, even;
         guo_parts<Real>(q, u, F, odd, even);
         dp += (Real(1) - Real(0.5) * op) * even;
-        dm += (Real(1) - Real(0.5) * om) * odd;
+        dm += (Real(1) - Real(0.5) * (kOddForceWithEvenRate ? op : om)) * odd;
       }
       f[q] += dp + dm;
       f[r] += dp - dm;
     }
   }
+};
+
+// TRT whose odd (momentum-carrying) forcing part relaxes with omega+ instead of omega-: the
+// wrong relaxation factor on the forcing term.
+struct TrtForceFactor : TrtCopy<false, true> {
+  static constexpr SchemeInfo info{"collision", "mut_trt_force", "TRT, odd Guo part x (1 - omega+/2)",
+                                   "mutant of trt (tests/mutants)", "2",
+                                   "planted defect: forcing's odd part with the even rate", 2, false, false, true, 1.0};
+  using TrtCopy::TrtCopy;
+};
+
+// TRT whose equilibrium carries 90 % of its quadratic part. Creeping flow is unchanged (u^2 terms
+// ~1e-4 of the linear ones there); only a finite-Reynolds gate can see it.
+struct TrtWeakInertia : TrtCopy<true, false> {
+  static constexpr SchemeInfo info{"collision", "mut_trt_weak_inertia", "TRT, equilibrium's u^2 part x 0.9",
+                                   "mutant of trt (tests/mutants)", "2",
+                                   "planted defect: the convective term 10 % weak", 2, false, false, true, 1.0};
+  using TrtCopy::TrtCopy;
 };
 
 // BGK with the Guo forcing prefactor (1 - 1/(2 tau)) left out.
