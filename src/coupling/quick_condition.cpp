@@ -496,9 +496,9 @@ Inertial solve_inertial(const QuickSpec& sp, const std::vector<geometry::Sphere>
                                  "or raise --max-memory",
                                  need / 1073741824.0, sp.memory_limit_bytes / 1073741824.0));
   FixedBed bed = make_bed(sp, spheres, lat, I.tau);
-  // Where the steady state moves with tau (Bouzidi: its creeping-flow drag on a sphere array moves
-  // by 1.7 % from tau 1 to 0.54), the departures are taken from a creeping-flow solve on this bed,
-  // so that they hold the inertia alone and not the change of tau.
+  // Where the steady state moves with tau (Bouzidi's does: docs/measurement-log.md), the departures
+  // are taken from a creeping-flow solve on this bed, so that they hold the inertia alone and not
+  // the change of tau.
   const bool tau_free = lbm::scheme_info("collision", sp.schemes.collision).tau_free_steady &&
                         lbm::scheme_info("solid_boundary", sp.schemes.solid).tau_free_steady;
   if (!lbm::scheme_info("solid_boundary", sp.schemes.solid).conserves_mass)
