@@ -705,10 +705,14 @@ def sc_drive_number(result, run_dir):
     """The dimensionless drive of a periodic sphere-array cell, f = G L^3 / (rho nu^2) with G the
     mean pressure gradient (drive.pressure_drop over the cell edge L): the number that fixes the
     Reynolds number of the cell's steady flow, and the body force of the OpenFOAM case (rho = nu = L = 1)."""
-    scene = tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())
     L = float(result["geometry"]["cell_nodes"]) * float(result["units"]["dx"])
-    rho, nu = float(scene["fluid"]["density"]), float(scene["fluid"]["kinematic_viscosity"])
-    return float(result["pressure_drop"]) * L * L / (rho * nu * nu)
+    return _drive_number(result, run_dir, L)
+
+
+def _drive_number(result, run_dir, length):
+    """dp length^2 / (rho nu^2), rho and nu as the run resolved them (its scene.resolved.toml)."""
+    fluid = tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())["fluid"]
+    return float(result["pressure_drop"]) * length ** 2 / (float(fluid["density"]) * float(fluid["kinematic_viscosity"]) ** 2)
 
 
 def openfoam_sc_inertial_increase(result, run_dir, args):
@@ -739,9 +743,7 @@ def flow_resistance(result, run_dir, args):
 def packing_drive_number(result, run_dir, d_min):
     """dp d_min^2 / (rho nu^2): the number that fixes the Reynolds number of a packing's flow at a
     given geometry (the OpenFOAM case's, in its kinematic units)."""
-    scene = tomllib.loads((Path(run_dir) / "scene.resolved.toml").read_text())
-    rho, nu = float(scene["fluid"]["density"]), float(scene["fluid"]["kinematic_viscosity"])
-    return float(result["pressure_drop"]) * d_min ** 2 / (rho * nu * nu)
+    return _drive_number(result, run_dir, d_min)
 
 
 def openfoam_packing_inertial_increase(result, run_dir, args):

@@ -225,18 +225,7 @@ def reference_value(case, result, run_dir, solver, mode, overrides, timeout, run
         v, s = f(result, run_dir, ref.get("args", {}))
         return float(v), src or s, 0.0
     if "run" in ref:  # the same metric from a second run of the solver (e.g. another offset)
-        o = dict(overrides)
-        o.update(ref["run"])
-        rc, err, wall = solver.run(case.scene(), rundir_ref, o, timeout)
-        if rc != 0:
-            raise RuntimeError(f"reference run exit status {rc}: {err.strip().splitlines()[-1] if err.strip() else ''}")
-        r2 = json.loads((rundir_ref / "result.json").read_text())
-        bad = non_finite(r2)
-        if bad:
-            raise RuntimeError(f"reference run result.json has non-finite {bad[:3]}")
-        if r2.get("converged") is False:
-            raise RuntimeError("reference run did not converge")
-        v, _ = evaluate_metric(case, r2, rundir_ref, mode)
+        v, wall = second_run_metric(case, solver, mode, overrides, ref["run"], timeout, rundir_ref, "reference")
         return v, src or f"same scene with {ref['run']}", wall
     raise CaseError(f"{case.name}: [reference] needs value, file, function or run")
 
@@ -257,18 +246,22 @@ def check_provenance(case, path):
     return ""
 
 
-def baseline_metric(case, solver, mode, overrides, timeout, run_dir):
-    """[metric] relative_to_run = {overrides}: the metric of a second run of the same scene with
-    those overrides on top (the case's value is then metric / baseline - 1, e.g. the inertial
-    increase of a drag over the creeping-flow drag on the same lattice). (value, wall time)."""
+def second_run_metric(case, solver, mode, overrides, extra, timeout, run_dir, what):
+    """The case's metric from a second run of its scene with `extra` over the overrides: a
+    [reference] run, or the [metric] relative_to_run baseline (the case's value is then
+    metric / baseline - 1, e.g. a drag's inertial increase over the creeping flow's on the same
+    lattice). (value, wall time)."""
     o = dict(overrides)
-    o.update(case.cfg["metric"]["relative_to_run"])
+    o.update(extra)
     rc, err, wall = solver.run(case.scene(), run_dir, o, timeout)
     if rc != 0:
-        raise RuntimeError(f"baseline run exit status {rc}: {err.strip().splitlines()[-1] if err.strip() else ''}")
+        raise RuntimeError(f"{what} run exit status {rc}: {err.strip().splitlines()[-1] if err.strip() else ''}")
     r2 = json.loads((run_dir / "result.json").read_text())
+    bad = non_finite(r2)
+    if bad:
+        raise RuntimeError(f"{what} run result.json has non-finite {bad[:3]}")
     if r2.get("converged") is False:
-        raise RuntimeError("baseline run did not converge")
+        raise RuntimeError(f"{what} run did not converge")
     v, _ = evaluate_metric(case, r2, run_dir, mode)
     return v, wall
 
@@ -307,7 +300,8 @@ def one_run(case, solver, mode, overrides, out_dir, timeout):
         value, _ = evaluate_metric(case, result, out_dir, mode)
         w_base = 0.0
         if "relative_to_run" in case.cfg.get("metric", {}):
-            base, w_base = baseline_metric(case, solver, mode, overrides, timeout, out_dir / "baseline_run")
+            base, w_base = second_run_metric(case, solver, mode, overrides, case.cfg["metric"]["relative_to_run"], timeout,
+                                             out_dir / "baseline_run", "baseline")
             value = value / base - 1
         ref, src, w2 = reference_value(case, result, out_dir, solver, mode, overrides, timeout, out_dir / "reference_run")
         w2 += w_base

@@ -73,8 +73,7 @@ def packing_tau_rule(re, n, mach=0.05):
 
 
 def packing(a, out):
-    ref = {e["drive_number"]: e for e in json.loads(
-        metrics._verified(ROOT / "reference_cases/openfoam/packing_forces_inertial/summary.json").read_text())["drives"]}
+    summary = json.loads(metrics._verified(ROOT / "reference_cases/openfoam/packing_forces_inertial/summary.json").read_text())
     rows = []
     for n in (8, 12):
         for dp, re in PACKING_DROPS.items():
@@ -95,8 +94,8 @@ def packing(a, out):
     for dp in PACKING_DROPS:
         i8, i12 = (next(r["increase"] for r in rows if r["drop"] == dp and r["nodes"] == n) for n in (8, 12))
         gci = 3.0 * abs(i12 - i8) / (12 / 8 - 1)
-        pi = dp * json.loads((ROOT / "reference_cases/openfoam/packing_forces_inertial/summary.json").read_text())["d_min"] ** 2 / (1000 * 1e-12)
-        e = min(ref.values(), key=lambda e: abs(e["drive_number"] / pi - 1))
+        pi = dp * summary["d_min"] ** 2 / (1000 * 1e-12)  # the scene's water: rho 1000, nu 1e-6
+        e = min(summary["drives"], key=lambda e: abs(e["drive_number"] / pi - 1))
         print(f"dp {dp}: GCI at N 12 {gci:.5f}, C = {gci * 12 / i12:.3f}; OpenFOAM {e['drag_increase']:.5f} +- "
               f"{e['drag_increase_uncertainty']:.5f}, quicksand N 12 {i12:.5f} ({i12 - e['drag_increase']:+.5f})")
         c = max(c, gci * 12 / i12)
